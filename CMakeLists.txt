@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(indicial VERSION 0.1.0 LANGUAGES CXX)
+
+option(INDICIAL_WERROR "Treat compiler warnings as errors" ON)
+option(INDICIAL_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(INDICIAL_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(INDICIAL_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+
+add_subdirectory(engine)
+add_subdirectory(service)
+
+if(INDICIAL_BUILD_TESTS)
+  find_package(Catch2 2.13 REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
