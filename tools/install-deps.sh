@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs the Debian packages indicial builds and runs with (skips what is present).
+set -euo pipefail
+packages=(g++ cmake make pkg-config libeigen3-dev nlohmann-json3-dev libcpp-httplib-dev
+          libsqlite3-dev libssl-dev catch2 libvalijson-dev python3)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
