@@ -10,7 +10,12 @@ target_compile_definitions(indicial_tests PRIVATE
 add_dependencies(indicial_tests indicial)
 catch_discover_tests(indicial_tests)
 
+# Each benchmarks/bench_NAME.cpp is a program that prints its figures (not a test).
 if(INDICIAL_BUILD_BENCHMARKS)
-  add_executable(indicial_bench benchmarks/bench_main.cpp)
-  target_link_libraries(indicial_bench PRIVATE indicial_service)
+  file(GLOB BENCHMARK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/bench_*.cpp)
+  foreach(source ${BENCHMARK_SOURCES})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE indicial_service)
+  endforeach()
 endif()
