@@ -1,0 +1,213 @@
+#include "indicial/coefficients.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "indicial/cascade_kernel.h"
+#include "indicial/own_wake.h"
+#include "indicial/wake_field.h"
+
+namespace indicial {
+namespace {
+
+using Complex = std::complex<double>;
+const Complex kI(0.0, 1.0);
+
+}  // namespace
+
+int default_galerkin_terms(const Cascade& cascade) {
+  // The neighbours' vortices sit s cos(xi) from the chord line: the closer, the more terms.
+  const double spacing = cascade.pitch_chord_ratio * std::cos(cascade.stagger);
+  return spacing >= 0.75 ? 24 : (spacing >= 0.4 ? 32 : 48);
+}
+
+struct CoefficientSolver::Setup {
+  int terms;
+  double elastic_axis;
+  Eigen::MatrixXcd projector;  // (pi/Q) cos(m theta_a): samples at x_a -> Galerkin projections
+  Eigen::PartialPivLU<Eigen::MatrixXcd> bound;  // own + other blades' bound vorticity
+  Eigen::RowVectorXcd circulation;              // Gamma = int gamma
+  Eigen::RowVectorXcd first_moment;             // int gamma x
+  Eigen::RowVectorXcd second_moment;            // int gamma x^2
+  Eigen::VectorXcd response_uniform;            // bound^-1 (projection of w = 1)
+  Eigen::VectorXcd response_linear;             // bound^-1 (projection of w = x - x_ea)
+  WakeField wakes;                              // other wakes near, all wakes far
+  std::shared_ptr<const OwnWake> own_wake;
+
+  Setup(int n, double x_ea, WakeField wake_field, std::shared_ptr<const OwnWake> own)
+      : terms(n), elastic_axis(x_ea), wakes(std::move(wake_field)), own_wake(std::move(own)) {}
+};
+
+namespace {
+
+std::vector<double> midpoint_angles(int points) {
+  std::vector<double> theta(points);
+  for (int a = 0; a < points; ++a) theta[a] = (a + 0.5) * kPi / points;
+  return theta;
+}
+
+std::vector<double> chord_positions(const std::vector<double>& theta) {
+  std::vector<double> x(theta.size());
+  for (std::size_t a = 0; a < theta.size(); ++a) x[a] = 0.5 * (1.0 - std::cos(theta[a]));
+  return x;
+}
+
+int galerkin_points(int terms) { return 2 * terms + 16; }
+
+}  // namespace
+
+std::vector<double> CoefficientSolver::field_points(int terms) {
+  return chord_positions(midpoint_angles(galerkin_points(terms)));
+}
+
+CoefficientSolver::CoefficientSolver(const Cascade& cascade, double ibpa, int terms,
+                                     double max_reduced_frequency,
+                                     std::shared_ptr<const OwnWake> own_wake) {
+  const int n_terms = terms;
+  const int points = galerkin_points(n_terms);
+  const std::vector<double> theta = midpoint_angles(points);
+  const std::vector<double> x = chord_positions(theta);
+  const CascadeKernel kernel(cascade, ibpa);
+  if (!own_wake) {
+    own_wake = std::make_shared<OwnWake>(x, n_terms, kNearWakeLength, max_reduced_frequency);
+  }
+  setup_ = std::make_unique<Setup>(
+      n_terms, cascade.elastic_axis,
+      WakeField(kernel, x, kNearWakeLength, max_reduced_frequency), std::move(own_wake));
+  Setup& s = *setup_;
+  const double weight = kPi / points;
+
+  // gamma dx = sum_n a_n B_n(phi) d phi, B_0 = 1 + cos phi, B_n = sin(n phi) sin(phi).
+  Eigen::MatrixXcd basis(points, n_terms);
+  s.projector.resize(n_terms, points);
+  for (int a = 0; a < points; ++a) {
+    basis(a, 0) = weight * (1.0 + std::cos(theta[a]));
+    for (int n = 1; n < n_terms; ++n) basis(a, n) = weight * std::sin(n * theta[a]) * std::sin(theta[a]);
+    for (int m = 0; m < n_terms; ++m) s.projector(m, a) = weight * std::cos(m * theta[a]);
+  }
+
+  // Own blade: -(1/2 pi) int gamma/(x - xi) = -a_0 + sum a_n cos(n theta) (Glauert integrals).
+  Eigen::MatrixXcd system = Eigen::MatrixXcd::Zero(n_terms, n_terms);
+  system(0, 0) = -kPi;
+  for (int n = 1; n < n_terms; ++n) system(n, n) = 0.5 * kPi;
+  // Other blades: -(1/2 pi) int gamma(xi) K_others(x - xi) dxi.
+  Eigen::MatrixXcd others(points, points);
+  for (int a = 0; a < points; ++a) {
+    for (int b = 0; b < points; ++b) others(a, b) = kernel.others(x[a] - x[b]);
+  }
+  system -= (s.projector * others * basis) / (2.0 * kPi);
+  s.bound.compute(system);
+
+  Eigen::VectorXcd position(points);
+  for (int a = 0; a < points; ++a) position(a) = x[a];
+  s.circulation = basis.colwise().sum();
+  s.first_moment = position.transpose() * basis;
+  s.second_moment = position.array().square().matrix().transpose() * basis;
+  s.response_uniform = s.bound.solve(s.projector * Eigen::VectorXcd::Ones(points));
+  s.response_linear = s.bound.solve(
+      s.projector * (position - Eigen::VectorXcd::Constant(points, cascade.elastic_axis)));
+}
+
+CoefficientSolver::~CoefficientSolver() = default;
+CoefficientSolver::CoefficientSolver(CoefficientSolver&&) noexcept = default;
+CoefficientSolver& CoefficientSolver::operator=(CoefficientSolver&&) noexcept = default;
+
+Eigen::VectorXcd CoefficientSolver::own_wake_projection(Complex k) const {
+  const Setup& s = *setup_;
+  return (s.projector * s.own_wake->smooth_downwash(k) + s.own_wake->singular_projection(k)) /
+         (2.0 * kPi);
+}
+
+UnsteadyCoefficients CoefficientSolver::at(Complex k) const {
+  return at(k, own_wake_projection(k));
+}
+
+UnsteadyCoefficients CoefficientSolver::at(Complex k,
+                                           const Eigen::VectorXcd& own_wake_projection) const {
+  const Setup& s = *setup_;
+  const Complex jk = kI * k;
+  // Wake downwash (j k Gamma / 2 pi) W(x): a rank-one term u Gamma^T, solved by Sherman-Morrison.
+  const Eigen::VectorXcd wake_column =
+      own_wake_projection + s.projector * s.wakes.downwash(k) / (2.0 * kPi);
+  const Eigen::VectorXcd wake_response = s.bound.solve(wake_column);
+  const Complex denominator = 1.0 + (s.circulation * wake_response)(0);
+  auto solve = [&](const Eigen::VectorXcd& bound_response) {
+    const Complex circulation = (s.circulation * bound_response)(0);
+    return Eigen::VectorXcd(bound_response - wake_response * (circulation / denominator));
+  };
+  const Eigen::VectorXcd bending = solve(s.response_uniform);
+  const Eigen::VectorXcd pitching = solve(s.response_uniform + jk * s.response_linear);
+
+  // dp = gamma + j k int_0^x gamma: L = int dp, M = int dp (x - x_ea).
+  const double x_ea = s.elastic_axis;
+  auto lift = [&](const Eigen::VectorXcd& a) {
+    const Complex gamma0 = (s.circulation * a)(0);
+    const Complex gamma1 = (s.first_moment * a)(0);
+    return gamma0 + jk * (gamma0 - gamma1);
+  };
+  auto moment = [&](const Eigen::VectorXcd& a) {
+    const Complex gamma0 = (s.circulation * a)(0);
+    const Complex gamma1 = (s.first_moment * a)(0);
+    const Complex gamma2 = (s.second_moment * a)(0);
+    return gamma1 - x_ea * gamma0 + jk * (0.5 * (gamma0 - gamma2) - x_ea * (gamma0 - gamma1));
+  };
+  return {lift(bending), lift(pitching), moment(bending), moment(pitching)};
+}
+
+namespace {
+
+UnsteadyCoefficients conjugate(const UnsteadyCoefficients& c) {
+  return {std::conj(c.lift_h), std::conj(c.lift_alpha), std::conj(c.moment_h),
+          std::conj(c.moment_alpha)};
+}
+
+}  // namespace
+
+std::vector<CoefficientRow> coefficient_table(const Cascade& cascade,
+                                              const std::vector<double>& ibpas,
+                                              const std::vector<double>& reduced_frequencies,
+                                              int terms) {
+  double k_max = 0.0;
+  for (double k : reduced_frequencies) k_max = std::max(k_max, std::abs(k));
+  const auto own_wake = std::make_shared<const OwnWake>(
+      CoefficientSolver::field_points(terms), terms, CoefficientSolver::kNearWakeLength, k_max);
+
+  std::map<double, CoefficientSolver> solvers;  // by wrapped IBPA
+  auto solver_for = [&](double ibpa) -> const CoefficientSolver& {
+    const double key = wrap_ibpa(ibpa);
+    auto found = solvers.find(key);
+    if (found == solvers.end()) {
+      found = solvers.emplace(key, CoefficientSolver(cascade, key, terms, k_max, own_wake)).first;
+    }
+    return found->second;
+  };
+  std::map<double, Eigen::VectorXcd> own_projections;  // by |k|: shared by every IBPA
+  auto own_projection_for = [&](const CoefficientSolver& solver, double k) -> const Eigen::VectorXcd& {
+    auto found = own_projections.find(k);
+    if (found == own_projections.end()) {
+      found = own_projections.emplace(k, solver.own_wake_projection(k)).first;
+    }
+    return found->second;
+  };
+
+  std::vector<CoefficientRow> rows;
+  rows.reserve(ibpas.size() * reduced_frequencies.size());
+  for (double ibpa : ibpas) {
+    for (double k : reduced_frequencies) {
+      const double ibpa_solved = k >= 0.0 ? ibpa : -ibpa;
+      const CoefficientSolver& solver = solver_for(ibpa_solved);
+      const UnsteadyCoefficients c = solver.at(std::abs(k), own_projection_for(solver, std::abs(k)));
+      rows.push_back({ibpa, k, k >= 0.0 ? c : conjugate(c)});
+    }
+  }
+  return rows;
+}
+
+UnsteadyCoefficients cascade_coefficients(const Cascade& cascade, double ibpa,
+                                          double reduced_frequency, int terms) {
+  return coefficient_table(cascade, {ibpa}, {reduced_frequency}, terms).front().coefficients;
+}
+
+}  // namespace indicial
