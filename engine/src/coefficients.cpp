@@ -169,6 +169,7 @@ std::vector<CoefficientRow> coefficient_table(const Cascade& cascade,
                                               const std::vector<double>& ibpas,
                                               const std::vector<double>& reduced_frequencies,
                                               int terms) {
+  if (terms <= 0) terms = default_galerkin_terms(cascade);
   double k_max = 0.0;
   for (double k : reduced_frequencies) k_max = std::max(k_max, std::abs(k));
   const auto own_wake = std::make_shared<const OwnWake>(

@@ -65,6 +65,7 @@ struct CoefficientRow {
 };
 
 // Every (IBPA, k) pair, IBPA-major. Negative k from C(k, beta) = conj(C(-k, -beta)).
+// terms <= 0 selects default_galerkin_terms(cascade).
 std::vector<CoefficientRow> coefficient_table(const Cascade& cascade,
                                               const std::vector<double>& ibpas,
                                               const std::vector<double>& reduced_frequencies,
