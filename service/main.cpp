@@ -1,12 +1,4 @@
 // The indicial binary: the service and every computation from the command line.
-#include <iostream>
-#include <string>
+#include "command_line.h"
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::cerr << "usage: indicial <command> [options]\n";
-    return 2;
-  }
-  std::cerr << "indicial: unknown command '" << argv[1] << "'\n";
-  return 2;
-}
+int main(int argc, char** argv) { return indicial::service::run_command_line(argc, argv); }

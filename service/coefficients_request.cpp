@@ -1,0 +1,79 @@
+#include "coefficients_request.h"
+
+#include <cmath>
+
+namespace indicial::service {
+
+int read_solver_terms(const ObjectReader& request) {
+  if (!request.has("options")) return 0;
+  return request.object("options", {"terms"}).integer_or("terms", 0, 4, 128);
+}
+
+std::vector<double> read_reduced_frequencies(const ObjectReader& request, const Limits& limits) {
+  constexpr const char* key = "reduced_frequencies";
+  const std::string pointer = request.pointer_to(key);
+  std::vector<double> frequencies;
+  if (!request.has(key)) {
+    for (int i = 0; i < 101; ++i) frequencies.push_back(-10.0 + 0.2 * i);
+  } else if (request.at(key).is_array()) {
+    frequencies = request.numbers(key);
+    require(!frequencies.empty(), pointer, "must not be empty");
+  } else {
+    const ObjectReader range = request.object(key, {"min", "max", "count"});
+    const double low = range.number("min");
+    const double high = range.number("max");
+    const int count = range.integer("count", 1, limits.max_frequencies);
+    require(high >= low, range.pointer_to("max"), "must be >= min");
+    require(count == 1 || high > low, range.pointer_to("count"), "must be 1 when min == max");
+    for (int i = 0; i < count; ++i) {
+      frequencies.push_back(count == 1 ? low : low + (high - low) * i / (count - 1));
+    }
+  }
+  require(static_cast<int>(frequencies.size()) <= limits.max_frequencies, pointer,
+          "must have at most " + std::to_string(limits.max_frequencies) + " frequencies");
+  for (std::size_t i = 0; i < frequencies.size(); ++i) {
+    require(std::abs(frequencies[i]) <= 100.0, pointer,
+            "reduced frequencies must lie within [-100, 100]");
+  }
+  return frequencies;
+}
+
+CoefficientsRequest read_coefficients_request(const nlohmann::json& body, const Limits& limits) {
+  const ObjectReader request(body, "",
+                             {"cascade", "blades", "ibpa_deg", "reduced_frequencies", "options"});
+  CoefficientsRequest parsed;
+  parsed.cascade = read_cascade(request);
+  parsed.rotor = read_rotor(request, limits, true);
+  parsed.reduced_frequencies = read_reduced_frequencies(request, limits);
+  parsed.terms = read_solver_terms(request);
+  const auto rows = static_cast<std::int64_t>(parsed.rotor.ibpas.size() *
+                                              parsed.reduced_frequencies.size());
+  require(rows <= limits.max_coefficient_rows, "/reduced_frequencies",
+          "phase angles x frequencies = " + std::to_string(rows) + " exceeds the limit of " +
+              std::to_string(limits.max_coefficient_rows));
+  return parsed;
+}
+
+nlohmann::json coefficients_response(const CoefficientsRequest& request) {
+  const Cascade& cascade = request.cascade.geometry;
+  const int terms = request.terms > 0 ? request.terms : default_galerkin_terms(cascade);
+  const std::vector<CoefficientRow> rows =
+      coefficient_table(cascade, request.rotor.ibpas, request.reduced_frequencies, terms);
+  nlohmann::json table = nlohmann::json::array();
+  const std::size_t per_ibpa = request.reduced_frequencies.size();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const CoefficientRow& row = rows[i];
+    table.push_back({{"ibpa_deg", request.rotor.ibpas_deg[i / per_ibpa]},
+                     {"k", row.reduced_frequency},
+                     {"C_Lh", complex_json(row.coefficients.lift_h)},
+                     {"C_La", complex_json(row.coefficients.lift_alpha)},
+                     {"C_Mh", complex_json(row.coefficients.moment_h)},
+                     {"C_Ma", complex_json(row.coefficients.moment_alpha)}});
+  }
+  return {{"cascade", cascade_json(request.cascade)},
+          {"conventions", conventions_json()},
+          {"terms", terms},
+          {"rows", std::move(table)}};
+}
+
+}  // namespace indicial::service

@@ -1,0 +1,30 @@
+// POST /v1/coefficients and `indicial coefficients`: request and response documents.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "cascade_request.h"
+#include "indicial/coefficients.h"
+
+namespace indicial::service {
+
+struct CoefficientsRequest {
+  CascadeInput cascade;
+  RotorSelection rotor;
+  std::vector<double> reduced_frequencies;
+  int terms = 0;  // Galerkin terms; 0 selects the engine's default for the geometry
+};
+
+// The Galerkin resolution of request["options"] ({"terms": 4..128}), 0 when not given.
+int read_solver_terms(const ObjectReader& request);
+
+// request["reduced_frequencies"]: {"min", "max", "count"} or an array; default 101 on [-10, 10].
+std::vector<double> read_reduced_frequencies(const ObjectReader& request, const Limits& limits);
+
+CoefficientsRequest read_coefficients_request(const nlohmann::json& body, const Limits& limits);
+
+// Computes and writes the response document.
+nlohmann::json coefficients_response(const CoefficientsRequest& request);
+
+}  // namespace indicial::service

@@ -1,0 +1,100 @@
+#include "command_line.h"
+
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <iterator>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "coefficients_request.h"
+#include "json_reader.h"
+#include "service_limits.h"
+
+namespace indicial::service {
+namespace {
+
+struct CommandOptions {
+  std::optional<std::string> input;  // --input FILE (stdin otherwise)
+  std::optional<std::string> db;     // --db PATH
+};
+
+using DocumentCommand = std::function<nlohmann::json(const nlohmann::json&, const CommandOptions&)>;
+
+const std::map<std::string, DocumentCommand>& document_commands() {
+  static const std::map<std::string, DocumentCommand> commands = {
+      {"coefficients",
+       [](const nlohmann::json& body, const CommandOptions&) {
+         return coefficients_response(read_coefficients_request(body, Limits::from_environment()));
+       }},
+  };
+  return commands;
+}
+
+void print_usage(std::ostream& out) {
+  out << "usage: indicial <command> [--input FILE] [--db PATH]\n"
+         "commands (request JSON on stdin or --input, response JSON on stdout):\n";
+  for (const auto& [name, unused] : document_commands()) out << "  " << name << "\n";
+}
+
+std::string read_all(std::istream& in) {
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::string read_input(const CommandOptions& options) {
+  if (!options.input) return read_all(std::cin);
+  std::ifstream file(*options.input, std::ios::binary);
+  if (!file) throw RequestError(400, "Unreadable input", {{"", "cannot open " + *options.input}});
+  return read_all(file);
+}
+
+std::optional<CommandOptions> parse_options(const std::vector<std::string>& arguments) {
+  CommandOptions options;
+  for (std::size_t i = 0; i < arguments.size(); ++i) {
+    const std::string& flag = arguments[i];
+    if ((flag == "--input" || flag == "--db") && i + 1 < arguments.size()) {
+      (flag == "--input" ? options.input : options.db) = arguments[++i];
+    } else {
+      std::cerr << "indicial: unknown or incomplete option '" << flag << "'\n";
+      return std::nullopt;
+    }
+  }
+  return options;
+}
+
+}  // namespace
+
+int run_command_line(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "help") {
+    print_usage(argc < 2 ? std::cerr : std::cout);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string name = argv[1];
+  const auto command = document_commands().find(name);
+  if (command == document_commands().end()) {
+    std::cerr << "indicial: unknown command '" << name << "'\n";
+    print_usage(std::cerr);
+    return 2;
+  }
+  const auto options = parse_options(std::vector<std::string>(argv + 2, argv + argc));
+  if (!options) return 2;
+  try {
+    const nlohmann::json response = command->second(parse_request_body(read_input(*options)), *options);
+    std::cout << response.dump() << "\n";
+    return 0;
+  } catch (const RequestError& error) {
+    for (const FieldError& field : error.errors()) {
+      std::cerr << "indicial: " << (field.pointer.empty() ? "(body)" : field.pointer) << ": "
+                << field.message << "\n";
+    }
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "indicial: " << error.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace indicial::service

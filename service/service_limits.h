@@ -1,0 +1,23 @@
+// Service limits: what one request may ask for. Reported by GET /v1/limits.
+#pragma once
+
+#include <cstdint>
+
+namespace indicial::service {
+
+struct Limits {
+  int max_blades = 256;                        // blades (or listed IBPAs) per request
+  int max_steps = 1000000;                     // time steps per march
+  std::int64_t max_output_values = 20000000;   // numbers in one result document
+  std::int64_t max_body_bytes = 8 * 1024 * 1024;  // request body size
+  int max_queued_jobs = 64;                    // jobs waiting for a worker
+  int max_frequencies = 4001;                  // reduced frequencies per coefficient request
+  std::int64_t max_coefficient_rows = 100000;  // IBPAs x frequencies per synchronous request
+
+  // The defaults overridden by INDICIAL_MAX_BLADES, INDICIAL_MAX_STEPS,
+  // INDICIAL_MAX_OUTPUT_VALUES, INDICIAL_MAX_BODY_BYTES, INDICIAL_MAX_QUEUED_JOBS,
+  // INDICIAL_MAX_FREQUENCIES where set.
+  static Limits from_environment();
+};
+
+}  // namespace indicial::service
