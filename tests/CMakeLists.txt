@@ -19,3 +19,7 @@ if(INDICIAL_BUILD_BENCHMARKS)
     target_link_libraries(${name} PRIVATE indicial_service)
   endforeach()
 endif()
+
+# Regenerates the tables of docs/validation.md.
+add_executable(validation_tables tools/validation_tables.cpp)
+target_link_libraries(validation_tables PRIVATE indicial_engine)
