@@ -323,6 +323,8 @@ std::vector<FieldError> SchemaValidator::Compiled::explain(const std::string& po
       describe(e, *at, out);
     }
   }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const FieldError& a, const FieldError& b) { return a.pointer < b.pointer; });
   std::vector<FieldError> unique;
   std::set<std::pair<std::string, std::string>> seen;
   for (FieldError& e : out) {
@@ -367,11 +369,13 @@ void SchemaValidator::Compiled::describe(const RawError& error, const Location& 
       }
       return;
     }
+    if (!value.is_object()) return;  // the type error says it all
     const std::string names = quoted_list(alternatives, " or ");
     out.push_back({at, starts_with(text, "Failed to validate against any")
                            ? "exactly one of " + names + " is required"
                            : "give exactly one of " + names + ", not both"});
   } else if (starts_with(text, "Target should not validate against schema specified in 'not'")) {
+    if (!value.is_object()) return;
     const Json excluded = keyword(schema, "not");
     out.push_back({at, is_required_only(excluded)
                            ? "give at most one of " + quoted_list(excluded["required"], " or ")

@@ -29,7 +29,7 @@ class SchemaValidator {
   // loaded on first use.
   static const SchemaValidator& published();
 
-  // Every violation of components/schemas/schema_name by instance, in document order; empty
+  // Every violation of components/schemas/schema_name by instance, ordered by pointer; empty
   // when the instance is valid. Integers may be spelled with a zero fraction (4.0), as in
   // JSON Schema draft 7. Throws std::invalid_argument for an unknown schema name.
   // Thread-safe: the compiled schemas are only read.
