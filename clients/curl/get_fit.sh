@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# GET /v1/fits/{id}: a stored fit.
+# Usage: get_fit.sh FIT_ID
+set -euo pipefail
+URL="${INDICIAL_URL:-http://127.0.0.1:8080}"
+: "${1:?fit id required}"
+curl -sS --fail-with-body "$URL/v1/fits/$1"
+echo

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# GET /v1/jobs/{id}: status and progress of a job.
+# Usage: job_status.sh JOB_ID
+set -euo pipefail
+URL="${INDICIAL_URL:-http://127.0.0.1:8080}"
+: "${1:?job id required}"
+curl -sS --fail-with-body "$URL/v1/jobs/$1"
+echo
