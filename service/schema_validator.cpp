@@ -6,12 +6,6 @@
 #pragma GCC diagnostic ignored "-Wrestrict"
 #endif
 #define VALIJSON_USE_EXCEPTIONS 1
-#include <valijson/adapters/nlohmann_json_adapter.hpp>
-#include <valijson/schema.hpp>
-#include <valijson/schema_parser.hpp>
-#include <valijson/validation_results.hpp>
-#include <valijson/validator.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -21,6 +15,11 @@
 #include <stdexcept>
 #include <string_view>
 #include <utility>
+#include <valijson/adapters/nlohmann_json_adapter.hpp>
+#include <valijson/schema.hpp>
+#include <valijson/schema_parser.hpp>
+#include <valijson/validation_results.hpp>
+#include <valijson/validator.hpp>
 
 namespace indicial::service {
 namespace {
@@ -107,8 +106,8 @@ bool matches_type(const Json& schema, const Json& value) {
 
 std::string describe_types(const std::vector<std::string>& types) {
   static const std::map<std::string, std::string> kArticle = {
-      {"integer", "an integer"}, {"number", "a number"},   {"string", "a string"},
-      {"boolean", "a boolean"},  {"object", "an object"},  {"array", "an array"},
+      {"integer", "an integer"}, {"number", "a number"},  {"string", "a string"},
+      {"boolean", "a boolean"},  {"object", "an object"}, {"array", "an array"},
       {"null", "null"}};
   std::string text;
   for (const std::string& type : types) {
@@ -189,7 +188,8 @@ struct Location {
 };
 
 bool is_oneof_failure(const std::string& description) {
-  return starts_with(description, "Failed to validate against any child schemas allowed by oneOf") ||
+  return starts_with(description,
+                     "Failed to validate against any child schemas allowed by oneOf") ||
          starts_with(description, "Failed to validate against exactly one child schema");
 }
 
@@ -313,11 +313,11 @@ std::vector<FieldError> SchemaValidator::Compiled::explain(const std::string& po
   }
   std::vector<FieldError> out;
   for (const RawError& e : raw) {
-    const bool covered = std::any_of(
-        explained_alternatives.begin(), explained_alternatives.end(),
-        [&](const std::vector<std::string>& path) {
-          return is_prefix(path, e.path) && !(path == e.path && is_oneof_failure(e.description));
-        });
+    const bool covered = std::any_of(explained_alternatives.begin(), explained_alternatives.end(),
+                                     [&](const std::vector<std::string>& path) {
+                                       return is_prefix(path, e.path) &&
+                                              !(path == e.path && is_oneof_failure(e.description));
+                                     });
     if (covered) continue;
     if (const std::optional<Location> at = locate(pointer, instance, e.path)) {
       describe(e, *at, out);

@@ -5,10 +5,9 @@
 
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "request_error.h"
 
@@ -25,8 +24,8 @@ class SchemaValidator {
   SchemaValidator(SchemaValidator&&) noexcept;
   SchemaValidator& operator=(SchemaValidator&&) noexcept;
 
-  // The validator for the document in the source tree's schemas folder (INDICIAL_SCHEMA_DIR),
-  // loaded on first use.
+  // The validator for INDICIAL_SCHEMA_DIR/openapi.json (the source tree's schemas folder),
+  // loaded on first use; throws std::runtime_error there if the file cannot be read.
   static const SchemaValidator& published();
 
   // Every violation of components/schemas/schema_name by instance, ordered by pointer; empty

@@ -1,13 +1,12 @@
-#include "schema_validator.h"
-
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <set>
 #include <string>
 #include <vector>
+
+#include "schema_validator.h"
 
 using indicial::service::SchemaValidator;
 using nlohmann::json;
@@ -39,7 +38,8 @@ void for_each_object(const json& node, const std::string& pointer,
                      const std::function<void(const json&, const std::string&)>& visit) {
   if (node.is_object()) {
     visit(node, pointer);
-    for (const auto& [key, child] : node.items()) for_each_object(child, pointer + "/" + key, visit);
+    for (const auto& [key, child] : node.items())
+      for_each_object(child, pointer + "/" + key, visit);
   } else if (node.is_array()) {
     for (std::size_t i = 0; i < node.size(); ++i) {
       for_each_object(node[i], pointer + "/" + std::to_string(i), visit);
@@ -89,14 +89,22 @@ TEST_CASE("every $ref of the OpenAPI document resolves", "[schema]") {
 
 TEST_CASE("every route of the contract is in the OpenAPI document", "[schema]") {
   const std::vector<std::pair<std::string, std::string>> routes = {
-      {"post", "/v1/coefficients"},     {"post", "/v1/fits"},
-      {"get", "/v1/fits"},              {"get", "/v1/fits/{id}"},
-      {"get", "/v1/fits/{id}/plot.svg"}, {"post", "/v1/jobs"},
-      {"get", "/v1/jobs"},              {"get", "/v1/jobs/{id}"},
-      {"delete", "/v1/jobs/{id}"},      {"get", "/v1/jobs/{id}/result"},
-      {"get", "/v1/jobs/{id}/plot.svg"}, {"post", "/v1/stability"},
-      {"post", "/v1/forces"},           {"get", "/v1/health"},
-      {"get", "/v1/limits"},            {"get", "/v1/openapi.json"},
+      {"post", "/v1/coefficients"},
+      {"post", "/v1/fits"},
+      {"get", "/v1/fits"},
+      {"get", "/v1/fits/{id}"},
+      {"get", "/v1/fits/{id}/plot.svg"},
+      {"post", "/v1/jobs"},
+      {"get", "/v1/jobs"},
+      {"get", "/v1/jobs/{id}"},
+      {"delete", "/v1/jobs/{id}"},
+      {"get", "/v1/jobs/{id}/result"},
+      {"get", "/v1/jobs/{id}/plot.svg"},
+      {"post", "/v1/stability"},
+      {"post", "/v1/forces"},
+      {"get", "/v1/health"},
+      {"get", "/v1/limits"},
+      {"get", "/v1/openapi.json"},
       {"get", "/metrics"}};
   for (const auto& [method, path] : routes) {
     INFO(method << " " << path);
@@ -142,8 +150,7 @@ TEST_CASE("every JSON body of an operation is a named schema the validator knows
   for (const std::string& name : validator.schema_names()) CHECK(validator.has_schema(name));
 }
 
-TEST_CASE("errors are problem documents and every body-taking route declares them",
-          "[schema]") {
+TEST_CASE("errors are problem documents and every body-taking route declares them", "[schema]") {
   for_each_operation([&](const json& op, const std::string& method, const std::string& path) {
     INFO(method << " " << path);
     for (const auto& [status, r] : op["responses"].items()) {
@@ -166,8 +173,8 @@ TEST_CASE("created resources carry Location, fits X-Cache, results ETag and 304"
   CHECK(has_header(response("post", "/v1/fits", "201"), "Location"));
   CHECK(has_header(response("post", "/v1/fits", "201"), "X-Cache"));
   CHECK(has_header(response("post", "/v1/fits", "200"), "X-Cache"));
-  for (const std::string path :
-       {"/v1/fits/{id}", "/v1/jobs/{id}/result", "/v1/jobs/{id}/plot.svg", "/v1/fits/{id}/plot.svg"}) {
+  for (const std::string path : {"/v1/fits/{id}", "/v1/jobs/{id}/result", "/v1/jobs/{id}/plot.svg",
+                                 "/v1/fits/{id}/plot.svg"}) {
     INFO(path);
     CHECK(has_header(response("get", path, "200"), "ETag"));
     CHECK(response("get", path, "304").contains("headers"));
@@ -182,11 +189,25 @@ TEST_CASE("created resources carry Location, fits X-Cache, results ETag and 304"
 }
 
 TEST_CASE("schemas keep to the subset draft-07 and OpenAPI 3.1 share", "[schema]") {
-  const std::set<std::string> keywords = {
-      "type",     "description", "properties", "required",  "additionalProperties",
-      "items",    "enum",        "minimum",    "maximum",   "exclusiveMinimum",
-      "exclusiveMaximum",        "minItems",   "maxItems",  "minLength",
-      "oneOf",    "not",         "$ref",       "format",    "default"};
+  const std::set<std::string> keywords = {"type",
+                                          "description",
+                                          "properties",
+                                          "required",
+                                          "additionalProperties",
+                                          "items",
+                                          "enum",
+                                          "minimum",
+                                          "maximum",
+                                          "exclusiveMinimum",
+                                          "exclusiveMaximum",
+                                          "minItems",
+                                          "maxItems",
+                                          "minLength",
+                                          "oneOf",
+                                          "not",
+                                          "$ref",
+                                          "format",
+                                          "default"};
   std::function<void(const json&, const std::string&)> check_schema =
       [&](const json& schema, const std::string& pointer) {
         INFO(pointer);

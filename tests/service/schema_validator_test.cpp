@@ -1,8 +1,7 @@
 #include "schema_validator.h"
 
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -16,8 +15,8 @@ using nlohmann::json;
 
 namespace {
 
-const std::filesystem::path kExamples = std::filesystem::path(INDICIAL_SOURCE_DIR) / "clients" /
-                                        "examples";
+const std::filesystem::path kExamples =
+    std::filesystem::path(INDICIAL_SOURCE_DIR) / "clients" / "examples";
 
 json read_json(const std::filesystem::path& file) {
   std::ifstream in(file);
@@ -47,8 +46,8 @@ std::string listing(const std::vector<FieldError>& errors) {
 }
 
 // The request is rejected with exactly one error, at pointer, saying message.
-void check_single_error(const std::string& schema, const json& instance,
-                        const std::string& pointer, const std::string& message) {
+void check_single_error(const std::string& schema, const json& instance, const std::string& pointer,
+                        const std::string& message) {
   const std::vector<FieldError> errors = errors_of(schema, instance);
   INFO("errors:\n" << listing(errors));
   REQUIRE(errors.size() == 1);
@@ -77,8 +76,8 @@ TEST_CASE("every shipped example request satisfies its schema", "[schema]") {
 
 TEST_CASE("the reference example requests carry the reference rotor", "[schema]") {
   const json run = job();
-  CHECK(run["cascade"] == json({{"stagger_deg", 30.0}, {"pitch_chord_ratio", 1.0},
-                                {"elastic_axis", 0.5}}));
+  CHECK(run["cascade"] ==
+        json({{"stagger_deg", 30.0}, {"pitch_chord_ratio", 1.0}, {"elastic_axis", 0.5}}));
   CHECK(run["structure"]["torsion_stiffness"] == 211.0);
   CHECK(run["time"] == json({{"end", 0.1}, {"steps", 4000}}));
   CHECK(example("blade0_torsion_x4.json")["structure"]["torsion_stiffness"] == 4 * 211.0);
@@ -309,21 +308,22 @@ TEST_CASE("response documents are checked against their schemas too", "[schema]"
   resource["progress"] = 1.5;
   check_single_error("Job", resource, "/progress", "must be <= 1");
 
-  const json mode = {{"frequency_hz", 107.6}, {"damping_ratio", 0.01}, {"decay_time", nullptr},
+  const json mode = {{"frequency_hz", 107.6},
+                     {"damping_ratio", 0.01},
+                     {"decay_time", nullptr},
                      {"eigenvalue", {{"re", -1.0}, {"im", 676.0}}}};
-  json stability = {{"tuned", {{{"ibpa_deg", 0.0}, {"modes", {mode}}}}},
-                    {"mistuned", nullptr},
-                    {"stable", true}};
+  json stability = {
+      {"tuned", {{{"ibpa_deg", 0.0}, {"modes", {mode}}}}}, {"mistuned", nullptr}, {"stable", true}};
   CHECK(errors_of("StabilityResponse", stability).empty());
   stability["mistuned"] = {{"modes", {mode}}};
   CHECK(errors_of("StabilityResponse", stability).empty());
 
-  const json problem = {{"type", "about:blank"},
-                        {"title", "Invalid request"},
-                        {"status", 422},
-                        {"detail", "/cascade/pitch_chord_ratio: must be > 0"},
-                        {"errors", {{{"pointer", "/cascade/pitch_chord_ratio"},
-                                     {"message", "must be > 0"}}}}};
+  const json problem = {
+      {"type", "about:blank"},
+      {"title", "Invalid request"},
+      {"status", 422},
+      {"detail", "/cascade/pitch_chord_ratio: must be > 0"},
+      {"errors", {{{"pointer", "/cascade/pitch_chord_ratio"}, {"message", "must be > 0"}}}}};
   CHECK(errors_of("Problem", problem).empty());
 }
 
