@@ -1,0 +1,173 @@
+#include "fit_request.h"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+
+#include "coefficients_request.h"
+#include "indicial/coefficients.h"
+
+namespace indicial::service {
+namespace {
+
+const char* form_name(CoefficientForm form) {
+  return form == CoefficientForm::bending ? "bending" : "pitching";
+}
+
+nlohmann::json fit_result_json(const RationalFit& fit) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const Complex& value : fit.a) a.push_back(complex_json(value));
+  return {{"form", form_name(fit.form)},
+          {"poles", fit.poles()},
+          {"mu", fit.mu},
+          {"a", std::move(a)},
+          {"rms_error", fit.rms_error},
+          {"max_error", fit.max_error},
+          {"condition_number", fit.condition_number},
+          {"meets_tolerance", fit.meets_tolerance}};
+}
+
+std::string utc_now() {
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
+  const auto millis =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &utc);
+  char result[40];
+  std::snprintf(result, sizeof result, "%s.%03dZ", text, static_cast<int>(millis));
+  return result;
+}
+
+RationalFit fit_from_json(const nlohmann::json& value, CoefficientForm form,
+                          const std::string& pointer) {
+  RationalFit fit;
+  fit.form = form;
+  try {
+    fit.mu = value.at("mu").get<std::vector<double>>();
+    for (const auto& a : value.at("a")) fit.a.emplace_back(a.at("re").get<double>(), a.at("im").get<double>());
+    fit.rms_error = value.at("rms_error").get<double>();
+    fit.max_error = value.at("max_error").get<double>();
+    fit.condition_number = value.at("condition_number").get<double>();
+    fit.meets_tolerance = value.at("meets_tolerance").get<bool>();
+  } catch (const nlohmann::json::exception&) {
+    throw RequestError(pointer, "names a stored fit that cannot be read");
+  }
+  const std::size_t expected = fit.mu.size() + (form == CoefficientForm::bending ? 2 : 3);
+  require(fit.a.size() == expected, pointer, "names a stored fit that cannot be read");
+  return fit;
+}
+
+}  // namespace
+
+CascadeFitSettings read_fit_settings(const ObjectReader& request, bool& auto_poles) {
+  CascadeFitSettings settings;
+  settings.terms = read_solver_terms(request);
+  auto_poles = false;
+  settings.options.poles = 2;
+  if (request.has("fit")) {
+    const ObjectReader fit = request.object("fit", {"poles", "tolerance", "k_max", "samples"});
+    if (fit.has("poles") && fit.at("poles").is_string()) {
+      require(fit.string("poles") == "auto", fit.pointer_to("poles"),
+              "must be an integer from 1 to 4 or \"auto\"");
+      auto_poles = true;
+      settings.options.poles = 0;
+    } else {
+      settings.options.poles = fit.integer_or("poles", 2, 1, 4);
+    }
+    settings.options.tolerance = fit.number_or("tolerance", 1e-3);
+    require(settings.options.tolerance > 0.0, fit.pointer_to("tolerance"), "must be > 0");
+    settings.k_max = fit.number_or("k_max", 10.0);
+    require(settings.k_max > 0.0 && settings.k_max <= 50.0, fit.pointer_to("k_max"),
+            "must be > 0 and <= 50");
+    settings.samples = fit.integer_or("samples", 101, 5, 2001);
+  }
+  return settings;
+}
+
+FitRequest read_fit_request(const nlohmann::json& body, const Limits& limits) {
+  const ObjectReader request(body, "", {"cascade", "blades", "ibpa_deg", "fit", "options"});
+  FitRequest parsed;
+  parsed.cascade = read_cascade(request);
+  parsed.rotor = read_rotor(request, limits, true);
+  parsed.settings = read_fit_settings(request, parsed.auto_poles);
+  if (parsed.settings.terms <= 0) {
+    parsed.settings.terms = default_galerkin_terms(parsed.cascade.geometry);
+  }
+  return parsed;
+}
+
+FitRequest fit_request_for_rotor(const ObjectReader& request, const CascadeInput& cascade,
+                                 int blades) {
+  FitRequest parsed;
+  parsed.cascade = cascade;
+  parsed.rotor.blades = blades;
+  for (int l = 0; l < blades; ++l) parsed.rotor.ibpas_deg.push_back(360.0 * l / blades);
+  parsed.rotor.ibpas = rotor_ibpas(blades);
+  parsed.settings = read_fit_settings(request, parsed.auto_poles);
+  if (parsed.settings.terms <= 0) {
+    parsed.settings.terms = default_galerkin_terms(cascade.geometry);
+  }
+  return parsed;
+}
+
+nlohmann::json fit_settings_json(const FitRequest& request) {
+  const CascadeFitSettings& settings = request.settings;
+  return {{"poles", request.auto_poles ? nlohmann::json("auto") : nlohmann::json(settings.options.poles)},
+          {"tolerance", settings.options.tolerance},
+          {"k_max", settings.k_max},
+          {"samples", settings.samples}};
+}
+
+nlohmann::json fit_identity(const FitRequest& request) {
+  nlohmann::json identity = {{"cascade", cascade_json(request.cascade)},
+                             {"ibpa_deg", request.rotor.ibpas_deg},
+                             {"fit", fit_settings_json(request)},
+                             {"terms", request.settings.terms},
+                             {"engine_version", INDICIAL_VERSION}};
+  if (request.rotor.blades) identity["blades"] = *request.rotor.blades;
+  return identity;
+}
+
+nlohmann::json compute_fit_document(const FitRequest& request, const std::string& id) {
+  const std::vector<IbpaModel> models =
+      fit_cascade(request.cascade.geometry, request.rotor.ibpas, request.settings);
+  nlohmann::json ibpas = nlohmann::json::array();
+  for (std::size_t l = 0; l < models.size(); ++l) {
+    ibpas.push_back({{"ibpa_deg", request.rotor.ibpas_deg[l]},
+                     {"C_Lh", fit_result_json(models[l].lift_h)},
+                     {"C_La", fit_result_json(models[l].lift_alpha)},
+                     {"C_Mh", fit_result_json(models[l].moment_h)},
+                     {"C_Ma", fit_result_json(models[l].moment_alpha)}});
+  }
+  nlohmann::json document = {{"id", id},
+                             {"engine_version", INDICIAL_VERSION},
+                             {"created", utc_now()},
+                             {"cascade", cascade_json(request.cascade)},
+                             {"ibpa_deg", request.rotor.ibpas_deg},
+                             {"fit", fit_settings_json(request)},
+                             {"terms", request.settings.terms},
+                             {"ibpas", std::move(ibpas)}};
+  if (request.rotor.blades) document["blades"] = *request.rotor.blades;
+  return document;
+}
+
+RotorAeroModel rotor_model_from_fit_document(const nlohmann::json& document, int blades,
+                                             const std::string& pointer) {
+  require(document.contains("blades") && document["blades"] == blades, pointer,
+          "names a fit that is not of a " + std::to_string(blades) + "-bladed rotor");
+  RotorAeroModel model;
+  const std::vector<double> ibpas = rotor_ibpas(blades);
+  for (int l = 0; l < blades; ++l) {
+    const nlohmann::json& entry = document.at("ibpas").at(l);
+    model.ibpas.push_back({ibpas[l], fit_from_json(entry.at("C_Lh"), CoefficientForm::bending, pointer),
+                           fit_from_json(entry.at("C_La"), CoefficientForm::pitching, pointer),
+                           fit_from_json(entry.at("C_Mh"), CoefficientForm::bending, pointer),
+                           fit_from_json(entry.at("C_Ma"), CoefficientForm::pitching, pointer)});
+  }
+  return model;
+}
+
+}  // namespace indicial::service

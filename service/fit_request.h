@@ -1,0 +1,45 @@
+// POST /v1/fits and `indicial fit`: the fit request, its cache identity and its documents.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cascade_request.h"
+#include "indicial/cascade_fit.h"
+
+namespace indicial::service {
+
+struct FitRequest {
+  CascadeInput cascade;
+  RotorSelection rotor;
+  CascadeFitSettings settings;  // terms resolved to the solver's default when not given
+  bool auto_poles = false;      // "poles": "auto"
+};
+
+// request["fit"]: {"poles": 1..4 | "auto", "tolerance", "k_max", "samples"} with defaults
+// 2, 1e-3, 10, 101; and request["options"]["terms"].
+CascadeFitSettings read_fit_settings(const ObjectReader& request, bool& auto_poles);
+
+FitRequest read_fit_request(const nlohmann::json& body, const Limits& limits);
+
+// The fit a job, stability or forces request asks for with its "fit" field: the rotor of
+// request["blades"].
+FitRequest fit_request_for_rotor(const ObjectReader& request, const CascadeInput& cascade,
+                                 int blades);
+
+// The canonical identity of a fit: typed geometry and settings and the engine's version.
+nlohmann::json fit_identity(const FitRequest& request);
+
+// The settings as the response states them.
+nlohmann::json fit_settings_json(const FitRequest& request);
+
+// Fits the cascade and writes the response document (without its "cache" field).
+nlohmann::json compute_fit_document(const FitRequest& request, const std::string& id);
+
+// The rotor model of a stored fit document, for a rotor of `blades` blades; throws
+// RequestError (pointer `pointer`) when the document does not describe such a rotor.
+RotorAeroModel rotor_model_from_fit_document(const nlohmann::json& document, int blades,
+                                             const std::string& pointer);
+
+}  // namespace indicial::service
