@@ -2,9 +2,14 @@
 //   bending:  C(k) = a0 + sum_i a_i (jk)/(jk + mu_i) + a_{I+1} (jk)
 //   pitching: C(k) = a0 + sum_i a_i (jk)^2/(jk + mu_i) + a_{I+1} (jk) + a_{I+2} (jk)^2
 // with real decay rates mu_i > 0 (units U/c) and complex a.
+//
+// Given the mu's the coefficients a follow from a linear least-squares problem; the mu's are
+// optimised jointly by variable projection (Levenberg-Marquardt on the projected residual in
+// theta = ln mu) from a log-spaced grid of starts and deterministic pseudo-random starts.
 #pragma once
 
 #include <complex>
+#include <cstdint>
 #include <vector>
 
 namespace indicial {
@@ -18,6 +23,14 @@ struct RationalFitOptions {
   double tolerance = 1e-3;     // target max error relative to max|C| (used by poles = 0)
   bool real_coefficients = false;  // force real a (IBPA 0 and pi)
   double min_pole_ratio = 1.05;    // neighbouring mu's differ at least by this factor
+
+  // The pole search. Starting decay rates lie in [1e-3, 2] * max|k| ([0.01, 20] for the
+  // usual k_max = 10); the optimised ones are kept in [1e-3, 10] * max|k| ([0.01, 100]).
+  int grid_points = 8;        // log-spaced decay rates; every ascending I-subset is a start
+  int random_starts = 24;     // further starts, log-uniform pseudo-random decay rates
+  std::uint64_t seed = 1972;  // seed of the pseudo-random starts (fits are deterministic)
+  int refined_starts = 4;     // the best (and mutually distinct) starts refined by LM
+  int max_iterations = 60;    // Levenberg-Marquardt iterations per refined start
 };
 
 struct RationalFit {
@@ -26,7 +39,9 @@ struct RationalFit {
   std::vector<Complex> a;   // a0, a_1..a_I, then the jk term (and the (jk)^2 term for pitching)
   double rms_error = 0.0;   // RMS error over the samples relative to max|C|
   double max_error = 0.0;   // max error over the samples relative to max|C|
-  double condition_number = 0.0;  // of the least-squares matrix at the optimum
+  // 2-norm condition number of the least-squares matrix at the optimum, its columns scaled to
+  // unit norm (the matrix the solver factorises; the real stacked one for real coefficients).
+  double condition_number = 0.0;
   bool meets_tolerance = true;    // max_error <= tolerance
 
   int poles() const { return static_cast<int>(mu.size()); }
@@ -35,10 +50,13 @@ struct RationalFit {
 };
 
 // Least-squares fit of `values` sampled at reduced frequencies `k` (both signs present).
+// Throws std::invalid_argument for invalid options or samples (sizes, non-finite numbers).
+// Relative errors are taken against max|C| over the samples (against 1 if all values vanish).
 RationalFit fit_rational(CoefficientForm form, const std::vector<double>& k,
                          const std::vector<Complex>& values, const RationalFitOptions& options);
 
 // The fit of the mirrored phase angle 2*pi - beta: same mu, conjugate a.
+// conjugate(fit)(k) == conj(fit(-k)) for real k.
 RationalFit conjugate(const RationalFit& fit);
 
 }  // namespace indicial

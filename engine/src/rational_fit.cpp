@@ -1,0 +1,156 @@
+#include "indicial/rational_fit.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "rational_basis.h"
+#include "variable_projection.h"
+
+namespace indicial {
+namespace {
+
+void require(bool condition, const std::string& message) {
+  if (!condition) throw std::invalid_argument("rational fit: " + message);
+}
+
+// The number of coefficients a of a fit with `poles` lag terms.
+int coefficient_count(CoefficientForm form, int poles) {
+  return 1 + poles + detail::polynomial_terms(form) - 1;
+}
+
+void validate(CoefficientForm form, const std::vector<double>& k,
+              const std::vector<Complex>& values, const RationalFitOptions& options) {
+  require(options.poles >= 0 && options.poles <= detail::kMaxPoles,
+          "poles must be 1.." + std::to_string(detail::kMaxPoles) + " or 0 (auto), got " +
+              std::to_string(options.poles));
+  require(std::isfinite(options.tolerance) && options.tolerance > 0.0,
+          "tolerance must be finite and positive");
+  require(std::isfinite(options.min_pole_ratio) && options.min_pole_ratio >= 1.0 &&
+              options.min_pole_ratio <= 100.0,
+          "min_pole_ratio must lie in [1, 100]");
+  require(options.grid_points >= 0 && options.random_starts >= 0 &&
+              options.grid_points + options.random_starts > 0,
+          "grid_points and random_starts must be >= 0 and not both zero");
+  require(options.refined_starts >= 1, "refined_starts must be >= 1");
+  require(options.max_iterations >= 1, "max_iterations must be >= 1");
+  require(!k.empty(), "no samples");
+  require(k.size() == values.size(), "k has " + std::to_string(k.size()) + " samples but values " +
+                                         std::to_string(values.size()));
+  double k_max = 0.0;
+  for (std::size_t n = 0; n < k.size(); ++n) {
+    require(std::isfinite(k[n]), "reduced frequency k[" + std::to_string(n) + "] is not finite");
+    require(std::isfinite(values[n].real()) && std::isfinite(values[n].imag()),
+            "value[" + std::to_string(n) + "] is not finite");
+    k_max = std::max(k_max, std::abs(k[n]));
+  }
+  require(k_max > 0.0, "all reduced frequencies are zero");
+  const int poles = options.poles == 0 ? detail::kMaxPoles : options.poles;
+  const int unknowns = coefficient_count(form, poles);
+  const std::size_t equations = options.real_coefficients ? 2 * k.size() : k.size();
+  require(equations >= static_cast<std::size_t>(unknowns),
+          std::to_string(k.size()) + " samples are too few for " + std::to_string(unknowns) +
+              " coefficients");
+}
+
+struct Coefficients {
+  std::vector<Complex> a;
+  double condition_number = 0.0;
+};
+
+// min ||scaled x - rhs|| by complete orthogonal decomposition; a = scale .* x. The condition
+// number is that of the column-scaled matrix, from its singular values.
+template <typename Matrix, typename Vector>
+Coefficients solve_scaled(const Matrix& scaled, const Vector& rhs, const Eigen::VectorXd& scale) {
+  const Eigen::CompleteOrthogonalDecomposition<Matrix> decomposition(scaled);
+  const Vector x = decomposition.solve(rhs);
+  const Eigen::VectorXd singular = Eigen::JacobiSVD<Matrix>(scaled).singularValues();
+  Coefficients result;
+  const double smallest = singular(singular.size() - 1);
+  result.condition_number =
+      smallest > 0.0 ? singular(0) / smallest : std::numeric_limits<double>::infinity();
+  result.a.resize(x.size());
+  for (Eigen::Index j = 0; j < x.size(); ++j) result.a[j] = Complex(x(j)) * scale(j);
+  return result;
+}
+
+// The linear least-squares problem for a at fixed mu (SPEC section 4), columns scaled to unit
+// norm; for real a the real problem of stacked real and imaginary parts.
+Coefficients solve_coefficients(const Eigen::MatrixXcd& design, const Eigen::VectorXcd& values,
+                                bool real_coefficients) {
+  Eigen::VectorXd scale(design.cols());
+  for (Eigen::Index j = 0; j < design.cols(); ++j) {
+    const double norm = design.col(j).norm();
+    scale(j) = norm > 0.0 ? 1.0 / norm : 1.0;
+  }
+  const Eigen::MatrixXcd scaled = design * scale.asDiagonal();
+  if (!real_coefficients) return solve_scaled(scaled, values, scale);
+  Eigen::MatrixXd stacked(2 * scaled.rows(), scaled.cols());
+  detail::stack_real_imag(scaled, stacked);
+  Eigen::VectorXd stacked_values(2 * values.size());
+  detail::stack_real_imag(values, stacked_values);
+  return solve_scaled(stacked, stacked_values, scale);
+}
+
+RationalFit fit_with_poles(CoefficientForm form, const Eigen::VectorXcd& p,
+                           const Eigen::VectorXcd& values, int poles,
+                           const RationalFitOptions& options) {
+  RationalFit fit;
+  fit.form = form;
+  fit.mu = detail::optimise_decay_rates(form, p, values, poles, options);
+  const Eigen::MatrixXcd design = detail::design_matrix(form, p, fit.mu);
+  Coefficients coefficients = solve_coefficients(design, values, options.real_coefficients);
+  fit.a = std::move(coefficients.a);
+  fit.condition_number = coefficients.condition_number;
+
+  const Eigen::VectorXcd a = Eigen::Map<const Eigen::VectorXcd>(fit.a.data(), fit.a.size());
+  const Eigen::VectorXd error = (design * a - values).cwiseAbs();
+  const double largest = values.cwiseAbs().maxCoeff();
+  const double reference = largest > 0.0 ? largest : 1.0;
+  fit.max_error = error.maxCoeff() / reference;
+  fit.rms_error = std::sqrt(error.squaredNorm() / static_cast<double>(error.size())) / reference;
+  fit.meets_tolerance = fit.max_error <= options.tolerance;
+  return fit;
+}
+
+}  // namespace
+
+Complex RationalFit::operator()(Complex k) const {
+  const int lags = poles();
+  if (static_cast<int>(a.size()) != coefficient_count(form, lags)) {
+    throw std::invalid_argument("rational fit: " + std::to_string(a.size()) +
+                                " coefficients do not match " + std::to_string(lags) + " poles");
+  }
+  const Complex p = Complex(0.0, 1.0) * k;
+  Complex value = a[0];
+  for (int i = 0; i < lags; ++i) value += a[1 + i] * detail::lag_term(form, p, mu[i]);
+  for (int power = 1; power < detail::polynomial_terms(form); ++power) {
+    value += a[lags + power] * detail::polynomial_term(p, power);
+  }
+  return value;
+}
+
+RationalFit fit_rational(CoefficientForm form, const std::vector<double>& k,
+                         const std::vector<Complex>& values, const RationalFitOptions& options) {
+  validate(form, k, values, options);
+  Eigen::VectorXcd p(k.size());
+  for (std::size_t n = 0; n < k.size(); ++n) p(n) = Complex(0.0, k[n]);
+  const Eigen::VectorXcd samples = Eigen::Map<const Eigen::VectorXcd>(values.data(), values.size());
+  if (options.poles > 0) return fit_with_poles(form, p, samples, options.poles, options);
+  RationalFit fit;
+  for (int poles = 1; poles <= detail::kMaxPoles; ++poles) {
+    fit = fit_with_poles(form, p, samples, poles, options);
+    if (fit.meets_tolerance) break;
+  }
+  return fit;
+}
+
+RationalFit conjugate(const RationalFit& fit) {
+  RationalFit mirrored = fit;
+  for (Complex& coefficient : mirrored.a) coefficient = std::conj(coefficient);
+  return mirrored;
+}
+
+}  // namespace indicial
