@@ -1,0 +1,29 @@
+// The indicial function of one fitted coefficient (SPEC section 4): the aerodynamic response to
+// an impulsive acceleration, in engine time s = t U / c.
+//   bending:  M(s) = a0 H(s) + sum_i a_i exp(-mu_i s) + a_{I+1} delta(s)
+//   pitching: M(s) = a0 r(s) + sum_i a_i exp(-mu_i s) + a_{I+1} H(s) + a_{I+2} delta(s)
+// with H the unit step, r the ramp and delta the impulse. Quasi-steady terms (ramp, step),
+// shed-wake lag terms (the exponentials) and added mass (the impulse).
+#pragma once
+
+#include <vector>
+
+#include "indicial/rational_fit.h"
+
+namespace indicial {
+
+struct IndicialFunction {
+  Complex ramp;     // coefficient of r(s)
+  Complex step;     // coefficient of H(s)
+  Complex impulse;  // coefficient of delta(s)
+  std::vector<double> decay_rate;     // mu_i [U/c]
+  std::vector<Complex> lag_amplitude;  // a_i
+
+  // ramp s + step + sum_i a_i exp(-mu_i s), the part without the impulse, for s >= 0.
+  Complex smooth(double s) const;
+};
+
+// The inverse transform of a fit divided by (jk)^2 (the response to an impulsive acceleration).
+IndicialFunction indicial_function(const RationalFit& fit);
+
+}  // namespace indicial

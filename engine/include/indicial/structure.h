@@ -1,0 +1,50 @@
+// The structural model of one blade (SPEC section 6), per unit span, SI:
+//   m h_tt + m d alpha_tt + K_h h = L,
+//   m d h_tt + (I_G + m d^2) alpha_tt + K_a alpha = M,
+// h up, alpha nose down, d = x_cg - x_ea positive aft.
+#pragma once
+
+#include <Eigen/Dense>
+
+namespace indicial {
+
+struct BladeProperties {
+  double mass = 0.0;               // m [kg/m]
+  double inertia = 0.0;            // I_G, about the centre of gravity [kg m]
+  double cg_offset = 0.0;          // d = x_cg - x_ea, positive aft [m]
+  double bending_stiffness = 0.0;  // K_h [N/m^2]
+  double torsion_stiffness = 0.0;  // K_a [N]
+
+  bool operator==(const BladeProperties&) const = default;
+};
+
+struct FlowConditions {
+  double density = 0.0;   // rho [kg/m^3]
+  double velocity = 0.0;  // U [m/s]
+  double chord = 0.0;     // c [m]
+};
+
+// Throw std::invalid_argument naming the field that is not positive (or not finite).
+void validate(const BladeProperties& blade);
+void validate(const FlowConditions& flow);
+
+// I_G + m d^2 [kg m].
+double inertia_about_elastic_axis(const BladeProperties& blade);
+
+// The in-vacuum natural frequencies, roots of det(K - omega^2 M) = 0, ascending [Hz].
+struct InVacuumFrequencies {
+  double first_hz = 0.0;
+  double second_hz = 0.0;
+};
+InVacuumFrequencies in_vacuum_frequencies(const BladeProperties& blade);
+
+// Mass and stiffness in engine units (h in chords, alpha, time s = t U / c), rows (lift, moment)
+// divided by rho U^2 c and rho U^2 c^2: mass = [[m, m d/c], [m d/c, I_ea/c^2]] / (rho c^2),
+// stiffness = diag(K_h / (rho U^2), K_a / (rho U^2 c^2)).
+struct StructuralMatrices {
+  Eigen::Matrix2d mass;
+  Eigen::Matrix2d stiffness;
+};
+StructuralMatrices engine_matrices(const BladeProperties& blade, const FlowConditions& flow);
+
+}  // namespace indicial

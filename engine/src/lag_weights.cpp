@@ -1,0 +1,23 @@
+#include "lag_weights.h"
+
+#include <cmath>
+
+namespace indicial::detail {
+
+// With x = mu tau: start + end = tau phi1(x), end = tau phi2(x),
+// phi1 = (1 - exp(-x)) / x, phi2 = (x - 1 + exp(-x)) / x^2 (Taylor series for small x).
+ExponentialWeights exponential_weights(double decay_rate, double tau) {
+  const double x = decay_rate * tau;
+  double phi1, phi2;
+  if (x < 1e-2) {
+    phi1 = 1.0 - x / 2.0 + x * x / 6.0 - x * x * x / 24.0 + x * x * x * x / 120.0;
+    phi2 = 0.5 - x / 6.0 + x * x / 24.0 - x * x * x / 120.0 + x * x * x * x / 720.0;
+  } else {
+    const double em1 = std::expm1(-x);
+    phi1 = -em1 / x;
+    phi2 = (x + em1) / (x * x);
+  }
+  return {std::exp(-x), tau * (phi1 - phi2), tau * phi2};
+}
+
+}  // namespace indicial::detail

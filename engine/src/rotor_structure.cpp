@@ -1,0 +1,44 @@
+#include "rotor_structure.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace indicial::detail {
+
+RotorStructure::RotorStructure(const std::vector<BladeProperties>& properties,
+                               const FlowConditions& flow) {
+  if (properties.empty()) throw std::invalid_argument("the rotor has no blades");
+  mean.mass.setZero();
+  mean.stiffness.setZero();
+  for (const BladeProperties& blade : properties) {
+    validate(blade);
+    blades.push_back(engine_matrices(blade, flow));
+    mean.mass += blades.back().mass / properties.size();
+    mean.stiffness += blades.back().stiffness / properties.size();
+  }
+  for (std::size_t n = 0; n < properties.size(); ++n) {
+    mass_deviation.push_back(blades[n].mass - mean.mass);
+    stiffness_deviation.push_back(blades[n].stiffness - mean.stiffness);
+    mass_mistuned = mass_mistuned || !(properties[n].mass == properties[0].mass &&
+                                       properties[n].inertia == properties[0].inertia &&
+                                       properties[n].cg_offset == properties[0].cg_offset);
+    stiffness_mistuned =
+        stiffness_mistuned ||
+        !(properties[n].bending_stiffness == properties[0].bending_stiffness &&
+          properties[n].torsion_stiffness == properties[0].torsion_stiffness);
+    largest_mass_deviation =
+        std::max(largest_mass_deviation, mass_deviation.back().operatorNorm());
+  }
+  // A tuned rotor's mean is its blade exactly (no round-off deviation).
+  if (!mass_mistuned) {
+    mean.mass = blades[0].mass;
+    for (auto& deviation : mass_deviation) deviation.setZero();
+    largest_mass_deviation = 0.0;
+  }
+  if (!stiffness_mistuned) {
+    mean.stiffness = blades[0].stiffness;
+    for (auto& deviation : stiffness_deviation) deviation.setZero();
+  }
+}
+
+}  // namespace indicial::detail
