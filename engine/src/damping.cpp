@@ -1,0 +1,58 @@
+#include "indicial/damping.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace indicial {
+namespace {
+
+struct Peak {
+  double t = 0.0;
+  double x = 0.0;
+};
+
+// The vertex of the parabola through (t[i-1], x[i-1]), (t[i], x[i]), (t[i+1], x[i+1]).
+Peak refine(const std::vector<double>& t, const std::vector<double>& x, std::size_t i) {
+  const double t0 = t[i - 1] - t[i], t2 = t[i + 1] - t[i];
+  const double d0 = (x[i - 1] - x[i]) / t0, d2 = (x[i + 1] - x[i]) / t2;
+  const double curvature = (d2 - d0) / (t2 - t0);  // x = x_i + b (t - t_i) + curvature (t - t_i)^2
+  const double slope = d0 - curvature * t0;
+  if (curvature >= 0.0) return {t[i], x[i]};
+  const double offset = -slope / (2.0 * curvature);
+  return {t[i] + offset, x[i] + 0.5 * slope * offset};
+}
+
+std::optional<double> positive_or_empty(double value) {
+  if (value > 0.0 && std::isfinite(value)) return value;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<double> decay_time_from_peaks(const std::vector<double>& t,
+                                            const std::vector<double>& x) {
+  if (t.size() != x.size()) throw std::invalid_argument("t and x must have the same length");
+  std::optional<Peak> later, last;
+  for (std::size_t i = 1; i + 1 < x.size(); ++i) {
+    if (x[i] > 0.0 && x[i] > x[i - 1] && x[i] >= x[i + 1]) {
+      later = last;
+      last = refine(t, x, i);
+    }
+  }
+  if (!later || !last || !(last->x > 0.0)) return std::nullopt;
+  return positive_or_empty((last->t - later->t) / std::log(later->x / last->x));
+}
+
+std::optional<double> bending_decay_time(Complex lift_h, double mass, const FlowConditions& flow) {
+  return positive_or_empty(-2.0 * mass / (flow.density * flow.velocity * flow.chord *
+                                          lift_h.real()));
+}
+
+std::optional<double> torsion_decay_time(Complex moment_alpha, double inertia_elastic_axis,
+                                         double omega, const FlowConditions& flow) {
+  const double u = flow.velocity, c = flow.chord;
+  return positive_or_empty(-2.0 * inertia_elastic_axis * omega /
+                           (flow.density * u * u * c * c * moment_alpha.imag()));
+}
+
+}  // namespace indicial

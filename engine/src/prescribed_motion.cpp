@@ -1,0 +1,180 @@
+#include "indicial/prescribed_motion.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "blade_transform.h"
+
+namespace indicial {
+namespace {
+
+// A not-a-knot cubic spline through samples y_i at spacing h: its derivatives at the samples and
+// its value and slope halfway between them.
+struct Spline {
+  std::vector<double> first, second;        // at the samples
+  std::vector<double> middle, middle_first;  // at the interval midpoints
+};
+
+Spline not_a_knot_spline(const std::vector<double>& y, double h) {
+  const int n = static_cast<int>(y.size());
+  // M_{i-1} + 4 M_i + M_{i+1} = 6 (y_{i-1} - 2 y_i + y_{i+1}) / h^2 for i = 1..n-2; not-a-knot
+  // (M_0 = 2 M_1 - M_2 and its mirror) turns rows 1 and n-2 into 6 M = rhs.
+  std::vector<double> m(n, 0.0), rhs(n, 0.0);
+  for (int i = 1; i + 1 < n; ++i) rhs[i] = 6.0 * (y[i - 1] - 2.0 * y[i] + y[i + 1]) / (h * h);
+  m[1] = rhs[1] / 6.0;
+  m[n - 2] = rhs[n - 2] / 6.0;
+  if (n > 4) {  // tridiagonal (1, 4, 1) for rows 2..n-3 (Thomas algorithm)
+    rhs[2] -= m[1];
+    rhs[n - 3] -= m[n - 2];
+    std::vector<double> diagonal(n, 4.0);
+    for (int i = 3; i <= n - 3; ++i) {
+      const double factor = 1.0 / diagonal[i - 1];
+      diagonal[i] -= factor;
+      rhs[i] -= factor * rhs[i - 1];
+    }
+    m[n - 3] = rhs[n - 3] / diagonal[n - 3];
+    for (int i = n - 4; i >= 2; --i) m[i] = (rhs[i] - m[i + 1]) / diagonal[i];
+  }
+  m[0] = 2.0 * m[1] - m[2];
+  m[n - 1] = 2.0 * m[n - 2] - m[n - 3];
+
+  Spline spline;
+  spline.second = m;
+  spline.first.resize(n);
+  for (int i = 0; i + 1 < n; ++i) {
+    const double chord_slope = (y[i + 1] - y[i]) / h;
+    spline.first[i] = chord_slope - h * (2.0 * m[i] + m[i + 1]) / 6.0;
+    spline.middle.push_back(0.5 * (y[i] + y[i + 1]) - h * h * (m[i] + m[i + 1]) / 16.0);
+    spline.middle_first.push_back(chord_slope - h * (m[i + 1] - m[i]) / 24.0);
+  }
+  spline.first[n - 1] = (y[n - 1] - y[n - 2]) / h + h * (m[n - 2] + 2.0 * m[n - 1]) / 6.0;
+  return spline;
+}
+
+// Per blade and sample the transformed quantities of one DOF.
+struct WaveSeries {
+  std::vector<Complex> value, first, second, middle, middle_first;  // [sample * nl + l]
+};
+
+WaveSeries wave_series(const std::vector<std::vector<double>>& motion, double scale, double ds,
+                       detail::BladeTransform& transform) {
+  const int blades = transform.blades(), nl = transform.ibpa_count();
+  const int samples = static_cast<int>(motion[0].size());
+  std::vector<Spline> splines;
+  std::vector<std::vector<double>> scaled(blades);
+  for (int n = 0; n < blades; ++n) {
+    for (double value : motion[n]) scaled[n].push_back(value * scale);
+    splines.push_back(not_a_knot_spline(scaled[n], ds));
+  }
+  WaveSeries series;
+  for (auto* v : {&series.value, &series.first, &series.second, &series.middle,
+                  &series.middle_first}) {
+    v->assign(static_cast<std::size_t>(samples) * nl, 0.0);
+  }
+  std::vector<double> across(blades);
+  auto transform_at = [&](int i, std::vector<Complex>& out, auto&& pick) {
+    for (int n = 0; n < blades; ++n) across[n] = pick(n);
+    transform.forward(across.data(), &out[static_cast<std::size_t>(i) * nl]);
+  };
+  for (int i = 0; i < samples; ++i) {
+    transform_at(i, series.value, [&](int n) { return scaled[n][i]; });
+    transform_at(i, series.first, [&](int n) { return splines[n].first[i]; });
+    transform_at(i, series.second, [&](int n) { return splines[n].second[i]; });
+    if (i + 1 < samples) {
+      transform_at(i, series.middle, [&](int n) { return splines[n].middle[i]; });
+      transform_at(i, series.middle_first, [&](int n) { return splines[n].middle_first[i]; });
+    }
+  }
+  return series;
+}
+
+void validate(const PrescribedMotion& motion, int blades) {
+  if (!(motion.time_step > 0.0)) throw std::invalid_argument("time_step must be positive");
+  if (static_cast<int>(motion.h.size()) != blades ||
+      static_cast<int>(motion.alpha.size()) != blades) {
+    throw std::invalid_argument("h and alpha need one history per blade (" +
+                                std::to_string(blades) + ")");
+  }
+  const std::size_t samples = motion.h[0].size();
+  if (samples < 4) throw std::invalid_argument("a motion history needs at least 4 samples");
+  for (int n = 0; n < blades; ++n) {
+    if (motion.h[n].size() != samples || motion.alpha[n].size() != samples) {
+      throw std::invalid_argument("every h and alpha history needs the same number of samples");
+    }
+  }
+}
+
+}  // namespace
+
+PrescribedMotionForces prescribed_motion_forces(const RotorAeroModel& model,
+                                                const FlowConditions& flow,
+                                                const PrescribedMotion& motion, bool coupling) {
+  validate(flow);
+  const int blades = model.blades();
+  validate(motion, blades);
+  const int samples = static_cast<int>(motion.h[0].size());
+  const double c = flow.chord, u = flow.velocity;
+  const double ds = motion.time_step * u / c;
+  detail::BladeTransform transform(blades);
+  const int nl = transform.ibpa_count();
+  const AeroStateSpace aero = realise(model, coupling, nl);
+  const WaveSeries h = wave_series(motion.h, 1.0 / c, ds, transform);
+  const WaveSeries alpha = wave_series(motion.alpha, 1.0, ds, transform);
+
+  // Lag inputs: h' for bending channels, alpha for pitching ones.
+  auto input = [&](const LagChannel& channel, const std::vector<Complex>& h_series,
+                   const std::vector<Complex>& alpha_series, int i) {
+    const auto& series = channel.dof == 0 ? h_series : alpha_series;
+    return series[static_cast<std::size_t>(i) * nl + channel.ibpa];
+  };
+  std::vector<Complex> lag(aero.channels.size(), 0.0);
+  for (std::size_t k = 0; k < lag.size(); ++k) {
+    const LagChannel& channel = aero.channels[k];
+    if (channel.dof == 1) lag[k] = alpha.value[channel.ibpa] / channel.decay_rate;
+  }
+
+  PrescribedMotionForces result;
+  result.blades.resize(blades);
+  std::vector<Complex> lift(nl), moment(nl);
+  std::vector<double> blade_force(blades);
+  const double q = flow.density * u * u * c;
+  for (int i = 0; i < samples; ++i) {
+    result.t.push_back(i * motion.time_step);
+    const std::size_t at = static_cast<std::size_t>(i) * nl;
+    for (int l = 0; l < nl; ++l) {
+      const Eigen::Vector2cd x(h.value[at + l], alpha.value[at + l]);
+      const Eigen::Vector2cd v(h.first[at + l], alpha.first[at + l]);
+      const Eigen::Vector2cd a(h.second[at + l], alpha.second[at + l]);
+      const Eigen::Vector2cd f = aero.position_gain[l] * x + aero.velocity_gain[l] * v +
+                                 aero.added_mass[l] * a;
+      lift[l] = f[0];
+      moment[l] = f[1];
+    }
+    for (std::size_t k = 0; k < lag.size(); ++k) {
+      const LagChannel& channel = aero.channels[k];
+      (channel.force == 0 ? lift : moment)[channel.ibpa] += channel.gain * lag[k];
+    }
+    transform.inverse(lift.data(), blade_force.data());
+    for (int n = 0; n < blades; ++n) result.blades[n].lift.push_back(blade_force[n] * q);
+    transform.inverse(moment.data(), blade_force.data());
+    for (int n = 0; n < blades; ++n) result.blades[n].moment.push_back(blade_force[n] * q * c);
+    if (i + 1 == samples) break;
+    // RK4 for y' = -mu y + u(s) with u from the spline at the ends and the middle.
+    for (std::size_t k = 0; k < lag.size(); ++k) {
+      const LagChannel& channel = aero.channels[k];
+      const double mu = channel.decay_rate;
+      const Complex u0 = input(channel, h.first, alpha.value, i);
+      const Complex um = input(channel, h.middle_first, alpha.middle, i);
+      const Complex u1 = input(channel, h.first, alpha.value, i + 1);
+      const Complex y = lag[k];
+      const Complex k1 = -mu * y + u0;
+      const Complex k2 = -mu * (y + 0.5 * ds * k1) + um;
+      const Complex k3 = -mu * (y + 0.5 * ds * k2) + um;
+      const Complex k4 = -mu * (y + ds * k3) + u1;
+      lag[k] = y + ds / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+  }
+  return result;
+}
+
+}  // namespace indicial
