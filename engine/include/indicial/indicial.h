@@ -23,7 +23,8 @@ struct IndicialFunction {
   Complex smooth(double s) const;
 };
 
-// The inverse transform of a fit divided by (jk)^2 (the response to an impulsive acceleration).
+// The inverse Laplace transform of C(p)/p (bending: C multiplies the velocity) or C(p)/p^2
+// (pitching: C multiplies the displacement), p = jk: the response to an impulsive acceleration.
 IndicialFunction indicial_function(const RationalFit& fit);
 
 }  // namespace indicial
