@@ -39,7 +39,9 @@ Spline not_a_knot_spline(const std::vector<double>& y, double h) {
   m[n - 1] = 2.0 * m[n - 2] - m[n - 3];
 
   Spline spline;
+  // On a uniform grid M_i = y"_i - h^2/12 y""_i + O(h^4): correct with the second difference.
   spline.second = m;
+  for (int i = 1; i + 1 < n; ++i) spline.second[i] += (m[i - 1] - 2.0 * m[i] + m[i + 1]) / 12.0;
   spline.first.resize(n);
   for (int i = 0; i + 1 < n; ++i) {
     const double chord_slope = (y[i + 1] - y[i]) / h;

@@ -129,3 +129,53 @@ TEST_CASE("a single moving blade gets the forces of the superposed traveling wav
   CHECK(std::abs(forces.blades[0].lift.back()) > 1e-3);
   CHECK(std::abs(forces.blades[1].lift.back()) > 1e-5);
 }
+
+TEST_CASE("prescribed traveling waves reproduce the fitted coefficients once transients decay",
+          "[influence]") {
+  // SPEC 3 check 5: blade m moves as Re(X exp(j (k s + m beta))); after the lag transients the
+  // forces are Re(C(k, beta) ...) with C evaluated independently of the library.
+  const int blades = 5;
+  const RotorAeroModel model = rotor_model(blades, synthetic_model);
+  const FlowConditions flow{1.0, 1.0, 1.0};
+  const double k = 0.9, duration = 440.0;  // the slowest lag term has decayed to 1e-14
+  for (int l : {1, 2, 4}) {
+    const double beta = 2 * kPi * l / blades;
+    const Complex h_amplitude(0.01, 0.004), alpha_amplitude(-0.003, 0.02);
+    const IbpaModel& fits = model.ibpas[l];
+    const Complex lift = evaluate(fits.lift_h, k) * kJ * k * h_amplitude +
+                         evaluate(fits.lift_alpha, k) * alpha_amplitude;
+    const Complex moment = evaluate(fits.moment_h, k) * kJ * k * h_amplitude +
+                           evaluate(fits.moment_alpha, k) * alpha_amplitude;
+    std::vector<double> errors;
+    for (int per_cycle : {32, 64}) {
+      const double ds = 2 * kPi / k / per_cycle;
+      const int samples = static_cast<int>(duration / ds);
+      PrescribedMotion motion{ds, {}, {}};
+      for (int m = 0; m < blades; ++m) {
+        motion.h.emplace_back();
+        motion.alpha.emplace_back();
+        for (int i = 0; i < samples; ++i) {
+          const Complex wave = std::exp(kJ * (k * i * ds + m * beta));
+          motion.h[m].push_back((h_amplitude * wave).real());
+          motion.alpha[m].push_back((alpha_amplitude * wave).real());
+        }
+      }
+      const PrescribedMotionForces forces = prescribed_motion_forces(model, flow, motion);
+      double error = 0.0;
+      for (int m = 0; m < blades; ++m) {
+        for (int i = samples - per_cycle - 4; i < samples - 4; ++i) {
+          const Complex wave = std::exp(kJ * (k * i * ds + m * beta));
+          error = std::max({error,
+                            std::abs(forces.blades[m].lift[i] - (lift * wave).real()) /
+                                std::abs(lift),
+                            std::abs(forces.blades[m].moment[i] - (moment * wave).real()) /
+                                std::abs(moment)});
+        }
+      }
+      errors.push_back(error);
+    }
+    INFO("errors " << errors[0] << " " << errors[1]);
+    CHECK(errors[1] < 1e-5);
+    CHECK(errors[1] < errors[0] / 3.0);
+  }
+}

@@ -9,10 +9,13 @@
 
 namespace indicial {
 
-// From the last two positive peaks (local maxima, refined by a parabola through the three
-// samples around each) of a uniformly or non-uniformly sampled record x(t):
-//   tau = (t2 - t1) / ln(x1 / x2).
-// Empty with fewer than two positive peaks or when the peaks do not decrease.
+// From the last two successive peaks of a record x(t), late in the record where the lag terms'
+// start-up transient has gone: tau = (t2 - t1) / ln(x1 / x2). Every extremum is refined by the
+// parabola through its three samples, and a peak's height x_i is measured from the mean of the
+// troughs before and after it: the slowly decaying, non-oscillating response of the shed-wake
+// lag states then cancels to second order, while for a pure damped sinusoid the ratio of
+// successive heights is exactly exp(-(t2 - t1) / tau).
+// Empty without two peaks between troughs or when the heights do not decrease.
 std::optional<double> decay_time_from_peaks(const std::vector<double>& t,
                                             const std::vector<double>& x);
 
