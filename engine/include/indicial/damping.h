@@ -1,0 +1,29 @@
+// Decay time constants of a blade's response (SPEC section 8).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "indicial/rational_fit.h"
+#include "indicial/structure.h"
+
+namespace indicial {
+
+// From the last two successive peaks of a record x(t), late in the record where the lag terms'
+// start-up transient has gone: tau = (t2 - t1) / ln(x1 / x2). Every extremum is refined by the
+// parabola through its three samples, and a peak's height x_i is measured from the mean of the
+// troughs before and after it: the slowly decaying, non-oscillating response of the shed-wake
+// lag states then cancels to second order, while for a pure damped sinusoid the ratio of
+// successive heights is exactly exp(-(t2 - t1) / tau).
+// Empty without two peaks between troughs or when the heights do not decrease.
+std::optional<double> decay_time_from_peaks(const std::vector<double>& t,
+                                            const std::vector<double>& x);
+
+// First-order estimates from a coefficient read at the in-air frequency:
+//   tau_h = -2 m / (rho U c Re C_Lh)                          [s]
+std::optional<double> bending_decay_time(Complex lift_h, double mass, const FlowConditions& flow);
+//   tau_a = -2 I omega / (rho U^2 c^2 Im C_Ma), I about the elastic axis, omega [rad/s]
+std::optional<double> torsion_decay_time(Complex moment_alpha, double inertia_elastic_axis,
+                                         double omega, const FlowConditions& flow);
+
+}  // namespace indicial
