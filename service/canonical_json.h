@@ -1,0 +1,24 @@
+// The canonical spelling of a JSON document, and the digests that turn it into cache keys and ids.
+// Two requests that differ only in key order, whitespace or number spelling (1, 1.0, 1e0; -0, 0)
+// have the same canonical spelling and therefore the same key.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace indicial::service {
+
+// Deterministic serialisation: object keys sorted bytewise, no whitespace, arrays in order,
+// every number written as a double in its shortest round-trip form (-0 as 0), strings, booleans
+// and null as in JSON. Integers beyond 2^53 lose precision as doubles do.
+// Throws std::invalid_argument for NaN, infinities, binary values and strings that are not UTF-8.
+std::string canonical_json(const nlohmann::json& document);
+
+// SHA-256 (FIPS 180-4) of the bytes, as 64 lowercase hex digits.
+std::string sha256_hex(const std::string& bytes);
+
+// The first 16 hex digits (64 bits) of the SHA-256 of a canonical document: a short public id.
+std::string short_id(const std::string& canonical);
+
+}  // namespace indicial::service

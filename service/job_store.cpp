@@ -1,0 +1,226 @@
+// The job queue: jobs move queued -> running -> succeeded | failed | cancelled, each move a
+// compare-and-set (UPDATE ... WHERE id = ? AND status IN (...)) inside one write transaction.
+#include <openssl/rand.h>
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "hex.h"
+#include "sqlite_connection.h"
+#include "store.h"
+#include "store_internal.h"
+
+namespace indicial::service {
+namespace {
+
+constexpr char kJobList = 'j';
+
+constexpr std::array<std::string_view, 5> kStatusNames = {"queued", "running", "succeeded",
+                                                          "failed", "cancelled"};
+
+const std::string kJobColumns =
+    "id, status, progress, request, created, started, finished, error, attempts, seq";
+const std::string kReturningJob = " RETURNING " + kJobColumns;
+constexpr int kSeqColumn = 9;
+
+Job read_job(const sqlite::Query& query) {
+  const std::optional<JobStatus> status = parse_job_status(query.text(1));
+  if (!status) throw std::runtime_error("job " + query.text(0) + " has an unknown status");
+  return Job{query.text(0),
+             *status,
+             query.real(2),
+             query.text(3),
+             query.text(4),
+             query.optional_text(5),
+             query.optional_text(6),
+             query.optional_text(7),
+             static_cast<int>(query.integer(8))};
+}
+
+std::optional<Job> first_job(sqlite::Query& query) {
+  if (!query.step()) return std::nullopt;
+  return read_job(query);
+}
+
+std::optional<Job> select_job(sqlite::Connection& connection, const std::string& id) {
+  static const std::string sql = "SELECT " + kJobColumns + " FROM jobs WHERE id = ?1";
+  return first_job(connection.query(sql).bind_text(1, id));
+}
+
+// The outcome of a compare-and-set UPDATE ... RETURNING on the job `id`.
+JobTransition compare_and_set(sqlite::Connection& connection, const std::string& id,
+                              sqlite::Query& update) {
+  if (std::optional<Job> moved = first_job(update)) return JobTransition{true, std::move(moved)};
+  return JobTransition{false, select_job(connection, id)};
+}
+
+}  // namespace
+
+std::string_view to_string(JobStatus status) {
+  return kStatusNames[static_cast<std::size_t>(status)];
+}
+
+std::optional<JobStatus> parse_job_status(std::string_view text) {
+  for (std::size_t i = 0; i < kStatusNames.size(); ++i) {
+    if (kStatusNames[i] == text) return static_cast<JobStatus>(i);
+  }
+  return std::nullopt;
+}
+
+std::string new_job_id() {
+  std::array<unsigned char, 16> bytes{};
+  if (RAND_bytes(bytes.data(), static_cast<int>(bytes.size())) != 1) {
+    throw std::runtime_error("the random number generator failed");
+  }
+  return hex_encode(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+Job Store::create_job(const std::string& id, const std::string& request) {
+  static const std::string sql =
+      "INSERT INTO jobs (id, status, progress, request, created, attempts, seq) "
+      "VALUES (?1, 'queued', 0, ?2, ?3, 0, (SELECT COALESCE(MAX(seq), 0) + 1 FROM jobs))" +
+      kReturningJob;
+  sqlite::ConnectionPool::Lease connection = pool_->acquire();
+  sqlite::WriteTransaction transaction(*connection);
+  std::optional<Job> job = first_job(
+      connection->query(sql).bind_text(1, id).bind_text(2, request).bind_text(3, detail::utc_now()));
+  transaction.commit();
+  return std::move(*job);
+}
+
+std::optional<Job> Store::get_job(const std::string& id) const {
+  sqlite::ConnectionPool::Lease connection = pool_->acquire();
+  return select_job(*connection, id);
+}
+
+Page<Job> Store::list_jobs(const std::optional<std::string>& cursor, int limit) const {
+  static const std::string sql =
+      "SELECT " + kJobColumns + " FROM jobs WHERE seq < ?1 ORDER BY seq DESC LIMIT ?2";
+  detail::require_positive_limit(limit);
+  const std::int64_t before = detail::decode_cursor(kJobList, cursor);
+  sqlite::ConnectionPool::Lease connection = pool_->acquire();
+  sqlite::Query query = connection->query(sql);
+  query.bind_integer(1, before).bind_integer(2, limit + 1);
+  return detail::read_page<Job>(query, limit, kSeqColumn, kJobList, read_job);
+}
+
+std::int64_t Store::count_jobs_with_status(JobStatus status) const {
+  sqlite::ConnectionPool::Lease connection = pool_->acquire();
+  sqlite::Query query = connection->query("SELECT COUNT(*) FROM jobs WHERE status = ?1");
+  query.bind_text(1, to_string(status));
+  query.step();
+  return query.integer(0);
+}
+
+std::optional<Job> Store::claim_next_queued() {
+  static const std::string sql =
+      "UPDATE jobs SET status = 'running', started = ?1, finished = NULL, error = NULL, "
+      "progress = 0, attempts = attempts + 1 "
+      "WHERE id = (SELECT id FROM jobs WHERE status = 'queued' ORDER BY seq LIMIT 1) "
+      "AND status = 'queued'" +
+      kReturningJob;
+  sqlite::ConnectionPool::Lease connection = pool_->acquire();
+  sqlite::WriteTransaction transaction(*connection);
+  std::optional<Job> job = first_job(connection->query(sql).bind_text(1, detail::utc_now()));
+  transaction.commit();
+  return job;
+}
+
+bool Store::update_progress(const std::string& id, double progress) {
+  if (!(progress >= 0.0 && progress <= 1.0)) {
+    throw std::invalid_argument("job progress must lie in [0, 1]");
+  }
+  sqlite::ConnectionPool::Lease connection = pool_->acquire();
+  sqlite::WriteTransaction transaction(*connection);
+  connection->query("UPDATE jobs SET progress = ?2 WHERE id = ?1 AND status = 'running'")
+      .bind_text(1, id)
+      .bind_real(2, progress)
+      .run();
+  const bool changed = connection->changes() == 1;
+  transaction.commit();
+  return changed;
+}
+
+JobTransition Store::finish_job(const std::string& id, const std::string& result_body,
+                                const std::string& etag) {
+  static const std::string sql =
+      "UPDATE jobs SET status = 'succeeded', progress = 1, finished = ?2 "
+      "WHERE id = ?1 AND status = 'running'" +
+      kReturningJob;
+  sqlite::ConnectionPool::Lease connection = pool_->acquire();
+  sqlite::WriteTransaction transaction(*connection);
+  JobTransition transition = compare_and_set(
+      *connection, id, connection->query(sql).bind_text(1, id).bind_text(2, detail::utc_now()));
+  if (transition.changed) {
+    connection->query("INSERT INTO results (job_id, body, etag) VALUES (?1, ?2, ?3)")
+        .bind_text(1, id)
+        .bind_text(2, result_body)
+        .bind_text(3, etag)
+        .run();
+  }
+  transaction.commit();
+  return transition;
+}
+
+JobTransition Store::fail_job(const std::string& id, const std::string& reason) {
+  static const std::string sql =
+      "UPDATE jobs SET status = 'failed', error = ?2, finished = ?3 "
+      "WHERE id = ?1 AND status IN ('queued', 'running')" +
+      kReturningJob;
+  sqlite::ConnectionPool::Lease connection = pool_->acquire();
+  sqlite::WriteTransaction transaction(*connection);
+  JobTransition transition = compare_and_set(
+      *connection, id,
+      connection->query(sql).bind_text(1, id).bind_text(2, reason).bind_text(3,
+                                                                             detail::utc_now()));
+  transaction.commit();
+  return transition;
+}
+
+JobTransition Store::cancel_job(const std::string& id) {
+  static const std::string sql =
+      "UPDATE jobs SET status = 'cancelled', finished = ?2 "
+      "WHERE id = ?1 AND status IN ('queued', 'running')" +
+      kReturningJob;
+  sqlite::ConnectionPool::Lease connection = pool_->acquire();
+  sqlite::WriteTransaction transaction(*connection);
+  JobTransition transition = compare_and_set(
+      *connection, id, connection->query(sql).bind_text(1, id).bind_text(2, detail::utc_now()));
+  transaction.commit();
+  return transition;
+}
+
+std::optional<JobResult> Store::get_result(const std::string& job_id) const {
+  sqlite::ConnectionPool::Lease connection = pool_->acquire();
+  sqlite::Query query = connection->query("SELECT body, etag FROM results WHERE job_id = ?1");
+  query.bind_text(1, job_id);
+  if (!query.step()) return std::nullopt;
+  return JobResult{query.text(0), query.text(1)};
+}
+
+RecoveryCounts Store::recover_after_restart(int max_attempts) {
+  if (max_attempts < 1) throw std::invalid_argument("max_attempts must be at least 1");
+  sqlite::ConnectionPool::Lease connection = pool_->acquire();
+  sqlite::WriteTransaction transaction(*connection);
+  RecoveryCounts counts;
+  connection
+      ->query(
+          "UPDATE jobs SET status = 'failed', finished = ?2, "
+          "error = 'interrupted ' || attempts || ' times by a service restart' "
+          "WHERE status = 'running' AND attempts >= ?1")
+      .bind_integer(1, max_attempts)
+      .bind_text(2, detail::utc_now())
+      .run();
+  counts.failed = connection->changes();
+  connection
+      ->query(
+          "UPDATE jobs SET status = 'queued', started = NULL, progress = 0 "
+          "WHERE status = 'running'")
+      .run();
+  counts.requeued = connection->changes();
+  transaction.commit();
+  return counts;
+}
+
+}  // namespace indicial::service

@@ -1,0 +1,178 @@
+// The service's persistent store, one SQLite file shared by the HTTP service and the command
+// line: the fits cache, the job queue and the job results.
+//
+// One Store is shared by all threads of a process. Each call borrows a connection of its own from
+// a pool, so no SQLite connection is used by two threads at once; several processes may open the
+// same file. Every write is one BEGIN IMMEDIATE transaction and every job state change is a
+// compare-and-set that reports whether it happened. Failures of SQLite surface as
+// sqlite::Error (a std::runtime_error).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+namespace indicial::service {
+
+namespace sqlite {
+class ConnectionPool;
+}
+
+struct StoreOptions {
+  int busy_timeout_ms = 5000;  // how long a call waits for another writer's lock before failing
+  // false: synchronous=NORMAL. In WAL mode a commit then survives any crash of the process
+  // (SIGKILL, abort); an OS crash or power loss may roll back the last commits, never corrupt.
+  // true: synchronous=FULL, which also survives power loss at the cost of an fsync per commit.
+  bool sync_every_commit = false;
+};
+
+// One page of a newest-first list.
+template <class Item>
+struct Page {
+  std::vector<Item> items;
+  std::string next_cursor;  // opaque; pass it back for the next page; empty on the last page
+};
+
+// A list cursor that was not handed out by the same list.
+class InvalidCursor : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// What identifies a fit before it is computed.
+struct FitKey {
+  std::string id;              // public resource id, e.g. short_id(canonical request)
+  std::string cache_key;       // e.g. sha256_hex of the canonical request and engine version
+  std::string engine_version;  // version of the engine that computes the fit
+  std::string request;         // canonical JSON of the request
+};
+
+struct StoredFit {
+  std::string id;
+  std::string cache_key;
+  std::string engine_version;
+  std::string request;  // canonical JSON
+  std::string body;     // the response JSON without its "cache" field
+  std::string created;  // ISO-8601 UTC, e.g. 2026-01-31T12:00:00.000Z
+};
+
+// A fit as listed: everything but the body.
+struct FitSummary {
+  std::string id;
+  std::string cache_key;
+  std::string engine_version;
+  std::string request;
+  std::string created;
+};
+
+struct FitInsertion {
+  StoredFit fit;  // the row that is stored, whether or not this call inserted it
+  bool inserted;
+};
+
+struct FitLookup {
+  StoredFit fit;
+  bool hit;  // true when this call did not run the computation
+};
+
+enum class JobStatus { kQueued, kRunning, kSucceeded, kFailed, kCancelled };
+
+std::string_view to_string(JobStatus status);  // "queued", "running", ...
+std::optional<JobStatus> parse_job_status(std::string_view text);
+
+struct Job {
+  std::string id;
+  JobStatus status;
+  double progress;      // 0..1
+  std::string request;  // JSON as submitted
+  std::string created;  // ISO-8601 UTC
+  std::optional<std::string> started;   // when last claimed by a runner
+  std::optional<std::string> finished;  // when it reached succeeded, failed or cancelled
+  std::optional<std::string> error;     // why it failed
+  int attempts;                         // how many times a runner has claimed it
+};
+
+struct JobResult {
+  std::string body;
+  std::string etag;
+};
+
+// The outcome of a compare-and-set on a job.
+struct JobTransition {
+  bool changed;            // the job was in an allowed state and has moved
+  std::optional<Job> job;  // the job as it now stands; nullopt when no job has the id
+};
+
+struct RecoveryCounts {
+  int requeued = 0;
+  int failed = 0;
+};
+
+// A fresh unguessable job id: 16 random bytes (OpenSSL RAND_bytes) as 32 hex digits.
+std::string new_job_id();
+
+class Store {
+ public:
+  // Opens the database file, creating it if absent, switches it to WAL and applies pending
+  // schema migrations in one transaction. Throws when the file's schema is newer than this
+  // program's.
+  static std::unique_ptr<Store> open(const std::string& path, StoreOptions options = {});
+  ~Store();
+  Store(const Store&) = delete;
+  Store& operator=(const Store&) = delete;
+
+  // Fits cache.
+  std::optional<StoredFit> find_fit(const std::string& id) const;
+  std::optional<StoredFit> find_fit_by_key(const std::string& cache_key) const;
+  // Stores the fit unless its cache key is present. Throws std::invalid_argument for an empty
+  // body, std::runtime_error when the id already names a fit of another cache key.
+  FitInsertion insert_fit_if_absent(const FitKey& key, const std::string& body);
+  // The stored fit for the key, running `compute` (which returns the body) on a miss. No lock is
+  // held while computing; concurrent callers of this Store wait for one computation, callers in
+  // other processes may compute too, and exactly one row is stored and returned to all.
+  FitLookup get_or_compute_fit(const FitKey& key, const std::function<std::string()>& compute);
+  Page<FitSummary> list_fits(const std::optional<std::string>& cursor, int limit) const;
+
+  // Jobs. Lists are newest first; `limit` must be positive.
+  Job create_job(const std::string& id, const std::string& request);  // queued
+  std::optional<Job> get_job(const std::string& id) const;
+  Page<Job> list_jobs(const std::optional<std::string>& cursor, int limit) const;
+  std::int64_t count_jobs_with_status(JobStatus status) const;
+  // queued -> running for the oldest queued job: sets started, adds one to attempts.
+  std::optional<Job> claim_next_queued();
+  // Only while running; false otherwise, which tells a runner its job was cancelled.
+  bool update_progress(const std::string& id, double progress);
+  // running -> succeeded, storing the result in the same transaction.
+  JobTransition finish_job(const std::string& id, const std::string& result_body,
+                           const std::string& etag);
+  JobTransition fail_job(const std::string& id, const std::string& reason);  // queued|running
+  JobTransition cancel_job(const std::string& id);                           // queued|running
+  std::optional<JobResult> get_result(const std::string& job_id) const;
+  // For startup, while no runner is active on the file: jobs left running by a dead process go
+  // back to queued when attempts < max_attempts, else fail as "interrupted N times by a service
+  // restart".
+  RecoveryCounts recover_after_restart(int max_attempts);
+
+  // Health.
+  bool ping() const;                    // SELECT 1 succeeds
+  std::string integrity_check() const;  // "ok", or SQLite's list of problems, one per line
+  int schema_version() const;
+
+ private:
+  explicit Store(std::unique_ptr<sqlite::ConnectionPool> pool);
+
+  std::unique_ptr<sqlite::ConnectionPool> pool_;
+  // Computations of fits in progress in this process, by cache key.
+  std::mutex computing_mutex_;
+  std::unordered_map<std::string, std::shared_future<StoredFit>> computing_;
+};
+
+}  // namespace indicial::service

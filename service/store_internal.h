@@ -1,0 +1,49 @@
+// Pieces shared by the fit and job halves of Store; not part of the store's public API.
+#pragma once
+
+#include <climits>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sqlite_connection.h"
+#include "store.h"
+
+namespace indicial::service::detail {
+
+// The schema's history: migration i takes the database from version i to version i + 1.
+const std::vector<std::string>& store_migrations();
+
+// The current time as ISO-8601 UTC with milliseconds, e.g. 2026-01-31T12:00:00.000Z.
+std::string utc_now();
+
+// Newest-first lists are ordered by a per-table sequence number. A cursor names the list it
+// belongs to (one letter) and the sequence number of the last row handed out.
+std::string encode_cursor(char list, std::int64_t seq);
+std::int64_t decode_cursor(char list, const std::optional<std::string>& cursor);  // INT64_MAX if none
+
+// Reads up to limit + 1 rows of a query ordered by seq descending, whose last selected column
+// `seq_column` is seq, into a page of at most `limit` items.
+template <class Item, class ReadRow>
+Page<Item> read_page(sqlite::Query& query, int limit, int seq_column, char list,
+                     ReadRow read_row) {
+  Page<Item> page;
+  std::int64_t last_seq = 0;
+  while (query.step()) {
+    if (static_cast<int>(page.items.size()) == limit) {
+      page.next_cursor = encode_cursor(list, last_seq);
+      break;
+    }
+    page.items.push_back(read_row(query));
+    last_seq = query.integer(seq_column);
+  }
+  return page;
+}
+
+inline void require_positive_limit(int limit) {
+  if (limit < 1) throw std::invalid_argument("a page limit must be at least 1");
+}
+
+}  // namespace indicial::service::detail

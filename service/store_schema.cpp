@@ -1,0 +1,44 @@
+// The store's schema, as the ordered list of migrations that build it. Append new migrations;
+// never edit one that has shipped.
+#include "store_internal.h"
+
+namespace indicial::service::detail {
+
+const std::vector<std::string>& store_migrations() {
+  static const std::vector<std::string> migrations = {
+      // 1: fits cache, jobs and their results.
+      R"sql(
+CREATE TABLE fits (
+  id TEXT PRIMARY KEY,
+  cache_key TEXT UNIQUE NOT NULL,
+  engine_version TEXT NOT NULL,
+  request TEXT NOT NULL,
+  body TEXT NOT NULL CHECK (length(body) > 0),
+  created TEXT NOT NULL,
+  seq INTEGER NOT NULL UNIQUE
+);
+CREATE TABLE jobs (
+  id TEXT PRIMARY KEY,
+  status TEXT NOT NULL
+    CHECK (status IN ('queued', 'running', 'succeeded', 'failed', 'cancelled')),
+  progress REAL NOT NULL DEFAULT 0 CHECK (progress BETWEEN 0 AND 1),
+  request TEXT NOT NULL,
+  created TEXT NOT NULL,
+  started TEXT,
+  finished TEXT,
+  error TEXT,
+  attempts INTEGER NOT NULL DEFAULT 0 CHECK (attempts >= 0),
+  seq INTEGER NOT NULL UNIQUE
+);
+CREATE INDEX jobs_by_status ON jobs (status, seq);
+CREATE TABLE results (
+  job_id TEXT PRIMARY KEY REFERENCES jobs (id) ON DELETE CASCADE,
+  body TEXT NOT NULL,
+  etag TEXT NOT NULL
+);
+)sql",
+  };
+  return migrations;
+}
+
+}  // namespace indicial::service::detail
