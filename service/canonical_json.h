@@ -3,9 +3,8 @@
 // have the same canonical spelling and therefore the same key.
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace indicial::service {
 

@@ -83,8 +83,10 @@ Job Store::create_job(const std::string& id, const std::string& request) {
       kReturningJob;
   sqlite::ConnectionPool::Lease connection = pool_->acquire();
   sqlite::WriteTransaction transaction(*connection);
-  std::optional<Job> job = first_job(
-      connection->query(sql).bind_text(1, id).bind_text(2, request).bind_text(3, detail::utc_now()));
+  std::optional<Job> job = first_job(connection->query(sql)
+                                         .bind_text(1, id)
+                                         .bind_text(2, request)
+                                         .bind_text(3, detail::utc_now()));
   transaction.commit();
   return std::move(*job);
 }
@@ -172,8 +174,7 @@ JobTransition Store::fail_job(const std::string& id, const std::string& reason) 
   sqlite::WriteTransaction transaction(*connection);
   JobTransition transition = compare_and_set(
       *connection, id,
-      connection->query(sql).bind_text(1, id).bind_text(2, reason).bind_text(3,
-                                                                             detail::utc_now()));
+      connection->query(sql).bind_text(1, id).bind_text(2, reason).bind_text(3, detail::utc_now()));
   transaction.commit();
   return transition;
 }

@@ -61,9 +61,9 @@ class Connection {
   Connection& operator=(const Connection&) = delete;
   ~Connection();
 
-  void execute(const std::string& sql);   // one or more statements without parameters
-  Query query(const std::string& sql);     // prepared on first use, then reused
-  int changes() const;                     // rows changed by the last INSERT/UPDATE/DELETE
+  void execute(const std::string& sql);  // one or more statements without parameters
+  Query query(const std::string& sql);   // prepared on first use, then reused
+  int changes() const;                   // rows changed by the last INSERT/UPDATE/DELETE
   bool in_transaction() const;
   sqlite3* handle() { return db_; }
 

@@ -91,9 +91,9 @@ std::optional<JobStatus> parse_job_status(std::string_view text);
 struct Job {
   std::string id;
   JobStatus status;
-  double progress;      // 0..1
-  std::string request;  // JSON as submitted
-  std::string created;  // ISO-8601 UTC
+  double progress;                      // 0..1
+  std::string request;                  // JSON as submitted
+  std::string created;                  // ISO-8601 UTC
   std::optional<std::string> started;   // when last claimed by a runner
   std::optional<std::string> finished;  // when it reached succeeded, failed or cancelled
   std::optional<std::string> error;     // why it failed
@@ -137,7 +137,8 @@ class Store {
   FitInsertion insert_fit_if_absent(const FitKey& key, const std::string& body);
   // The stored fit for the key, running `compute` (which returns the body) on a miss. No lock is
   // held while computing; concurrent callers of this Store wait for one computation, callers in
-  // other processes may compute too, and exactly one row is stored and returned to all.
+  // other processes may compute too, and exactly one row is stored and returned to all. An
+  // exception from `compute` stores nothing and reaches every caller waiting on that computation.
   FitLookup get_or_compute_fit(const FitKey& key, const std::function<std::string()>& compute);
   Page<FitSummary> list_fits(const std::optional<std::string>& cursor, int limit) const;
 

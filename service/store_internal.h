@@ -22,13 +22,13 @@ std::string utc_now();
 // Newest-first lists are ordered by a per-table sequence number. A cursor names the list it
 // belongs to (one letter) and the sequence number of the last row handed out.
 std::string encode_cursor(char list, std::int64_t seq);
-std::int64_t decode_cursor(char list, const std::optional<std::string>& cursor);  // INT64_MAX if none
+// The sequence number a cursor names, INT64_MAX without a cursor; throws InvalidCursor.
+std::int64_t decode_cursor(char list, const std::optional<std::string>& cursor);
 
 // Reads up to limit + 1 rows of a query ordered by seq descending, whose last selected column
 // `seq_column` is seq, into a page of at most `limit` items.
 template <class Item, class ReadRow>
-Page<Item> read_page(sqlite::Query& query, int limit, int seq_column, char list,
-                     ReadRow read_row) {
+Page<Item> read_page(sqlite::Query& query, int limit, int seq_column, char list, ReadRow read_row) {
   Page<Item> page;
   std::int64_t last_seq = 0;
   while (query.step()) {
