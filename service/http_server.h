@@ -1,0 +1,82 @@
+// The HTTP server: routes of plain handlers (http_types.h) behind a hardened cpp-httplib
+// listener, with request ids, limits, problem+json errors, metrics and an access log.
+// http_server.cpp is the only file that knows the HTTP library.
+#pragma once
+
+#include <cstddef>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "http_types.h"
+#include "metrics.h"
+
+namespace indicial::service {
+
+struct ServerOptions {
+  std::string host = "127.0.0.1";  // interface to listen on; "0.0.0.0" for every interface
+  int port = 0;                    // TCP port; 0 picks a free one (HttpServer::start returns it)
+  // Worker threads. A worker serves one connection at a time, for as long as the client keeps
+  // it alive, so this is also the number of connections served at once; others wait queued.
+  std::size_t threads = 16;
+  std::size_t max_body_bytes = 1 << 20;  // larger request bodies are answered 413
+  int read_timeout_s = 10;               // s a read of the request may stall before giving up
+  int write_timeout_s = 10;              // s a write of the response may stall
+  std::size_t keep_alive_max_count = 100;  // requests served on one connection before closing
+  int keep_alive_timeout_s = 2;  // s an idle kept-alive connection holds its worker
+  // Where the JSON access log lines go (nullptr: nowhere); must outlive the server.
+  std::ostream* access_log = &std::cerr;
+  // Where unexpected handler failures are described (nullptr: nowhere); must outlive the server.
+  std::ostream* error_log = &std::cerr;
+
+  // True if the options can be used; otherwise says in `error` what is wrong.
+  bool is_valid(std::string* error) const;
+};
+
+class HttpServer {
+ public:
+  // Throws std::invalid_argument if `options` are not valid.
+  explicit HttpServer(ServerOptions options = {});
+  ~HttpServer();  // stops the server
+  HttpServer(const HttpServer&) = delete;
+  HttpServer& operator=(const HttpServer&) = delete;
+
+  // Routes `method` ("GET", "POST", "PUT", "PATCH", "DELETE" or "OPTIONS") requests whose path
+  // matches `pattern` to `handler`. A pattern is "/"-separated segments, each literal or a
+  // `{name}` that matches one non-empty segment and is passed in HttpRequest::path_params, e.g.
+  // "/v1/jobs/{id}/result". A literal segment wins over `{name}`. GET routes also answer HEAD;
+  // OPTIONS is answered with the Allow header unless routed. Call before start(); throws
+  // std::invalid_argument for a malformed pattern or unknown method, std::logic_error if running.
+  void add_route(const std::string& method, const std::string& pattern, HttpHandler handler);
+
+  // Answers `request` as the listener would, without a socket: routing (404 and 405 problems
+  // with Allow), then the handler. Fills request.route and request.path_params on the way.
+  HttpResponse handle(HttpRequest request) const;
+
+  // Binds host:port and serves on a thread of its own; returns once the server accepts
+  // connections, with the bound port. Throws std::runtime_error if the address cannot be bound,
+  // std::logic_error if already running. The server can be started again after stop().
+  int start();
+  // Blocks until the listener started by start() accepts connections (or has ended).
+  void wait_until_running() const;
+  // Stops accepting, lets in-flight requests finish, and joins every thread. Idle kept-alive
+  // connections are released within keep_alive_timeout_s. No-op if not running.
+  void stop();
+
+  bool is_running() const;
+  int port() const;  // the bound port, 0 when not running
+
+  // HTTP request metrics, and the place other parts of the service register theirs.
+  Metrics& metrics() { return metrics_; }
+
+ private:
+  class Listener;  // the HTTP library's server and its thread
+
+  ServerOptions options_;
+  Metrics metrics_;
+  struct RouteTable;
+  std::unique_ptr<RouteTable> routes_;
+  std::unique_ptr<Listener> listener_;
+};
+
+}  // namespace indicial::service
