@@ -1,0 +1,251 @@
+#include "svg_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <utility>
+
+namespace indicial::service {
+namespace {
+
+constexpr const char* kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                    "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+constexpr int kTitleHeight = 34;   // px above the panels when the plot has a title
+constexpr int kMarginLeft = 78;    // y tick labels and the y axis label
+constexpr int kMarginRight = 170;  // the legend
+constexpr int kMarginTop = 30;     // the panel title
+constexpr int kMarginBottom = 46;  // x tick labels and the x axis label
+
+std::string format(const char* pattern, double value, int precision = 0) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, pattern, precision, value);
+  return buffer;
+}
+
+// A pixel coordinate, to 0.1 px.
+std::string px(double value) { return format("%.*f", value, 1); }
+
+// A tick value with as many digits as its step needs: "0.25", "1500", "1.25e+07".
+std::string tick_label(double value, double step) {
+  if (value == 0.0) return "0";
+  const int step_exponent = static_cast<int>(std::floor(std::log10(step) + 1e-9));
+  const double magnitude = std::max(std::abs(value), step);
+  if (magnitude >= 1e6 || step < 1e-4) {
+    const int value_exponent = static_cast<int>(std::floor(std::log10(magnitude) + 1e-9));
+    return format("%.*e", value, std::max(0, value_exponent - step_exponent));
+  }
+  return format("%.*f", value, std::max(0, -step_exponent));
+}
+
+std::string axis_title(const PlotAxis& axis) {
+  return axis.unit.empty() ? axis.label : axis.label + " [" + axis.unit + "]";
+}
+
+// The smallest and largest finite values of `values` over every series, or [0, 1].
+std::pair<double, double> finite_range(const std::vector<PlotSeries>& series, bool use_x) {
+  double low = std::numeric_limits<double>::infinity();
+  double high = -low;
+  for (const PlotSeries& s : series) {
+    const std::size_t count = std::min(s.x.size(), s.y.size());
+    for (std::size_t i = 0; i < count; ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      const double v = use_x ? s.x[i] : s.y[i];
+      low = std::min(low, v);
+      high = std::max(high, v);
+    }
+  }
+  if (low > high) return {0.0, 1.0};
+  return {low, high};
+}
+
+// Maps data values linearly onto [pixel_low, pixel_high].
+struct Scale {
+  double low, high, pixel_low, pixel_high;
+  double operator()(double v) const {
+    return pixel_low + (v - low) / (high - low) * (pixel_high - pixel_low);
+  }
+};
+
+void render_panel(const PlotPanel& panel, int index, int top, int width, int height,
+                  std::string& svg) {
+  const double left = kMarginLeft;
+  const double right = width - kMarginRight;
+  const double plot_top = top + kMarginTop;
+  const double bottom = top + height - kMarginBottom;
+  const auto [x_min, x_max] = finite_range(panel.series, true);
+  const auto [y_min, y_max] = finite_range(panel.series, false);
+  const AxisTicks x_ticks = nice_ticks(x_min, x_max, 8);
+  const AxisTicks y_ticks = nice_ticks(y_min, y_max, 5);
+  const Scale sx{x_ticks.values.front(), x_ticks.values.back(), left, right};
+  const Scale sy{y_ticks.values.front(), y_ticks.values.back(), bottom, plot_top};
+  const std::string clip = "panel" + std::to_string(index);
+
+  svg += "<g>\n<text x=\"" + px((left + right) / 2) + "\" y=\"" + px(top + 20) +
+         "\" text-anchor=\"middle\" font-size=\"14\" font-weight=\"bold\">" +
+         escape_xml(panel.title) + "</text>\n";
+  svg += "<clipPath id=\"" + clip + "\"><rect x=\"" + px(left) + "\" y=\"" + px(plot_top) +
+         "\" width=\"" + px(right - left) + "\" height=\"" + px(bottom - plot_top) +
+         "\"/></clipPath>\n";
+  for (double tick : x_ticks.values) {
+    const std::string x = px(sx(tick));
+    svg += "<line x1=\"" + x + "\" y1=\"" + px(plot_top) + "\" x2=\"" + x + "\" y2=\"" +
+           px(bottom) + "\" stroke=\"#e0e0e0\"/>\n";
+    svg += "<text x=\"" + x + "\" y=\"" + px(bottom + 16) + "\" text-anchor=\"middle\">" +
+           tick_label(tick, x_ticks.step) + "</text>\n";
+  }
+  for (double tick : y_ticks.values) {
+    const std::string y = px(sy(tick));
+    svg += "<line x1=\"" + px(left) + "\" y1=\"" + y + "\" x2=\"" + px(right) + "\" y2=\"" + y +
+           "\" stroke=\"#e0e0e0\"/>\n";
+    svg += "<text x=\"" + px(left - 6) + "\" y=\"" + px(sy(tick) + 4) +
+           "\" text-anchor=\"end\">" + tick_label(tick, y_ticks.step) + "</text>\n";
+  }
+  svg += "<rect x=\"" + px(left) + "\" y=\"" + px(plot_top) + "\" width=\"" + px(right - left) +
+         "\" height=\"" + px(bottom - plot_top) + "\" fill=\"none\" stroke=\"#333\"/>\n";
+  svg += "<text x=\"" + px((left + right) / 2) + "\" y=\"" + px(bottom + 36) +
+         "\" text-anchor=\"middle\">" + escape_xml(axis_title(panel.x_axis)) + "</text>\n";
+  svg += "<text transform=\"translate(" + px(16) + "," + px((plot_top + bottom) / 2) +
+         ") rotate(-90)\" text-anchor=\"middle\">" + escape_xml(axis_title(panel.y_axis)) +
+         "</text>\n";
+
+  svg += "<g clip-path=\"url(#" + clip + ")\">\n";
+  std::vector<std::string> colours;
+  for (std::size_t s = 0; s < panel.series.size(); ++s) {
+    const PlotSeries& series = panel.series[s];
+    const std::string colour = series.colour.empty()
+                                   ? kPalette[s % std::size(kPalette)]
+                                   : escape_xml(series.colour);
+    colours.push_back(colour);
+    const bool line = series.style != SeriesStyle::kMarkers;
+    const bool markers = series.style != SeriesStyle::kLine;
+    std::string points;
+    int segment_points = 0;
+    const auto flush = [&] {
+      if (line && segment_points >= 2) {
+        svg += "<polyline fill=\"none\" stroke=\"" + colour +
+               "\" stroke-width=\"1.5\" stroke-linejoin=\"round\" points=\"" + points + "\"/>\n";
+      }
+      points.clear();
+      segment_points = 0;
+    };
+    const std::size_t count = std::min(series.x.size(), series.y.size());
+    for (std::size_t i = 0; i < count; ++i) {
+      if (!std::isfinite(series.x[i]) || !std::isfinite(series.y[i])) {
+        flush();
+        continue;
+      }
+      const std::string x = px(sx(series.x[i]));
+      const std::string y = px(sy(series.y[i]));
+      points += (points.empty() ? "" : " ") + x + "," + y;
+      ++segment_points;
+      if (markers) {
+        svg += "<circle cx=\"" + x + "\" cy=\"" + y + "\" r=\"3\" fill=\"" + colour + "\"/>\n";
+      }
+    }
+    flush();
+  }
+  svg += "</g>\n";
+
+  for (std::size_t s = 0; s < panel.series.size(); ++s) {
+    const double y = plot_top + 12 + 18.0 * static_cast<double>(s);
+    const double x = right + 14;
+    if (panel.series[s].style != SeriesStyle::kMarkers) {
+      svg += "<line x1=\"" + px(x) + "\" y1=\"" + px(y) + "\" x2=\"" + px(x + 22) + "\" y2=\"" +
+             px(y) + "\" stroke=\"" + colours[s] + "\" stroke-width=\"2\"/>\n";
+    }
+    if (panel.series[s].style != SeriesStyle::kLine) {
+      svg += "<circle cx=\"" + px(x + 11) + "\" cy=\"" + px(y) + "\" r=\"3\" fill=\"" +
+             colours[s] + "\"/>\n";
+    }
+    svg += "<text x=\"" + px(x + 28) + "\" y=\"" + px(y + 4) + "\">" +
+           escape_xml(panel.series[s].name) + "</text>\n";
+  }
+  svg += "</g>\n";
+}
+
+}  // namespace
+
+PlotPanel& PlotPanel::add_series(std::string name, std::vector<double> x, std::vector<double> y,
+                                 SeriesStyle style, std::string colour) {
+  series.push_back({std::move(name), std::move(x), std::move(y), style, std::move(colour)});
+  return *this;
+}
+
+// Step = 1, 2 or 5 x 10^k nearest to (high - low) / target (Heckbert's nice numbers).
+AxisTicks nice_ticks(double low, double high, int target) {
+  if (!std::isfinite(low) || !std::isfinite(high)) {
+    low = 0.0;
+    high = 1.0;
+  }
+  if (low > high) std::swap(low, high);
+  if (high - low <= 1e-12 * std::max(std::abs(low), std::abs(high))) {
+    const double half_width = low == 0.0 ? 1.0 : 0.1 * std::abs(low);
+    low -= half_width;
+    high += half_width;
+  }
+  const double raw_step = (high - low) / std::max(target, 1);
+  const int exponent = static_cast<int>(std::floor(std::log10(raw_step)));
+  const double fraction = raw_step / std::pow(10.0, exponent);
+  const double mantissa = fraction < 1.5 ? 1.0 : fraction < 3.0 ? 2.0 : fraction < 7.0 ? 5.0 : 10.0;
+  // k * mantissa * 10^exponent, divided rather than multiplied by a power of ten when the
+  // exponent is negative, is the double nearest the decimal tick (3 * 0.1 is not 0.3).
+  const double power = std::pow(10.0, std::abs(exponent));
+  const auto tick = [&](double k) { return exponent < 0 ? k * mantissa / power : k * mantissa * power; };
+  AxisTicks ticks;
+  ticks.step = tick(1.0);
+  const double first = std::floor(low / ticks.step + 1e-10);
+  const double last = std::ceil(high / ticks.step - 1e-10);
+  for (double k = first; k <= last + 0.5; k += 1.0) ticks.values.push_back(k == 0.0 ? 0.0 : tick(k));
+  return ticks;
+}
+
+std::string escape_xml(std::string_view text) {
+  std::string escaped;
+  escaped.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': escaped += "&amp;"; break;
+      case '<': escaped += "&lt;"; break;
+      case '>': escaped += "&gt;"; break;
+      case '"': escaped += "&quot;"; break;
+      case '\'': escaped += "&apos;"; break;
+      default:
+        const bool control = static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n';
+        escaped += control ? ' ' : c;
+    }
+  }
+  return escaped;
+}
+
+SvgPlot::SvgPlot(std::string title, int width, int panel_height)
+    : title_(std::move(title)), width_(width), panel_height_(panel_height) {}
+
+PlotPanel& SvgPlot::add_panel(std::string title, PlotAxis x_axis, PlotAxis y_axis) {
+  panels_.push_back({std::move(title), std::move(x_axis), std::move(y_axis), {}});
+  return panels_.back();
+}
+
+std::string SvgPlot::render() const {
+  const int title_height = title_.empty() ? 0 : kTitleHeight;
+  const int height = title_height + panel_height_ * static_cast<int>(panels_.size());
+  const std::string w = std::to_string(width_);
+  const std::string h = std::to_string(height);
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h +
+                    "\" viewBox=\"0 0 " + w + " " + h +
+                    "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\">\n";
+  svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  if (!title_.empty()) {
+    svg += "<text x=\"" + std::to_string(width_ / 2) +
+           "\" y=\"24\" text-anchor=\"middle\" font-size=\"16\" font-weight=\"bold\">" +
+           escape_xml(title_) + "</text>\n";
+  }
+  for (std::size_t p = 0; p < panels_.size(); ++p) {
+    render_panel(panels_[p], static_cast<int>(p),
+                 title_height + panel_height_ * static_cast<int>(p), width_, panel_height_, svg);
+  }
+  svg += "</svg>\n";
+  return svg;
+}
+
+}  // namespace indicial::service

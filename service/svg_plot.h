@@ -1,0 +1,72 @@
+// Line charts as standalone SVG documents: panels stacked vertically, each with a title,
+// labelled axes with 1-2-5 ticks, named series in distinct colours and a legend.
+#pragma once
+
+#include <deque>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace indicial::service {
+
+enum class SeriesStyle {
+  kLine,            // a polyline through the points (broken at non-finite values)
+  kMarkers,         // a dot at each point
+  kLineAndMarkers,  // both
+};
+
+struct PlotSeries {
+  std::string name;  // shown in the legend
+  std::vector<double> x;
+  std::vector<double> y;  // as many values as x; non-finite points are skipped
+  SeriesStyle style = SeriesStyle::kLine;
+  std::string colour;  // a CSS colour; "" takes the next colour of the palette
+};
+
+struct PlotAxis {
+  std::string label;  // what is plotted, e.g. "torsion alpha"
+  std::string unit;   // e.g. "deg"; shown as "torsion alpha [deg]"; "" when dimensionless
+};
+
+struct PlotPanel {
+  std::string title;
+  PlotAxis x_axis;
+  PlotAxis y_axis;
+  std::vector<PlotSeries> series;
+
+  PlotPanel& add_series(std::string name, std::vector<double> x, std::vector<double> y,
+                        SeriesStyle style = SeriesStyle::kLine, std::string colour = "");
+};
+
+// Axis ticks at the multiples of a step of 1, 2 or 5 times a power of ten.
+struct AxisTicks {
+  double step = 1.0;
+  std::vector<double> values;  // increasing; the first <= low and the last >= high
+};
+
+// Ticks covering [low, high] at the 1-2-5 step nearest (high - low) / target. An empty range
+// is widened around its value; non-finite bounds give the ticks of [0, 1].
+AxisTicks nice_ticks(double low, double high, int target = 5);
+
+// `text` with &, <, >, " and ' replaced by entities and control characters by spaces.
+std::string escape_xml(std::string_view text);
+
+class SvgPlot {
+ public:
+  // `width` and `panel_height` in px; the picture is width x (title + panels * panel_height).
+  explicit SvgPlot(std::string title = "", int width = 800, int panel_height = 280);
+
+  // A new panel below the others; the reference stays valid while the plot lives.
+  PlotPanel& add_panel(std::string title, PlotAxis x_axis, PlotAxis y_axis);
+
+  // The standalone SVG document (starts with "<svg").
+  std::string render() const;
+
+ private:
+  std::string title_;
+  int width_;
+  int panel_height_;
+  std::deque<PlotPanel> panels_;
+};
+
+}  // namespace indicial::service
