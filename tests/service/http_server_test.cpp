@@ -380,6 +380,48 @@ TEST_CASE("16 concurrent keep-alive clients of 20 requests each are all answered
   CHECK(answered == 16 * 20);
 }
 
+TEST_CASE("stalled and idle connections give their worker back after the timeouts", "[http]") {
+  std::ostringstream quiet;
+  ServerOptions options;
+  options.threads = 1;
+  options.read_timeout_s = 1;
+  options.keep_alive_timeout_s = 1;
+  options.keep_alive_max_count = 3;
+  options.access_log = &quiet;
+  HttpServer server(options);
+  server.add_route("GET", "/ping", [](const HttpRequest&) { return json_response(200, "pong"); });
+  const int port = server.start();
+  const auto answered_by_the_only_worker = [&] {
+    httplib::Client client("127.0.0.1", port);
+    client.set_read_timeout(4, 0);  // less than the library's default keep-alive of 5 s
+    const auto result = client.Get("/ping");
+    return result && result->status == 200;
+  };
+
+  // A client that stops in the middle of its request line is dropped after read_timeout_s.
+  std::thread stalled([&] { exchange_raw(port, "GET /ping HT"); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  CHECK(answered_by_the_only_worker());
+  stalled.join();
+
+  // A kept-alive connection left idle is closed after keep_alive_timeout_s.
+  std::thread idle([&] { exchange_raw(port, "GET /ping HTTP/1.1\r\nHost: x\r\n\r\n"); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  CHECK(answered_by_the_only_worker());
+  idle.join();
+
+  // A connection serves keep_alive_max_count requests, then is closed.
+  httplib::Client client("127.0.0.1", port);
+  client.set_keep_alive(true);
+  std::vector<std::string> connection;
+  for (int i = 0; i < 3; ++i) {
+    const auto result = client.Get("/ping");
+    REQUIRE(result);
+    connection.push_back(result->get_header_value("Connection"));
+  }
+  CHECK(connection == std::vector<std::string>{"", "", "close"});
+}
+
 TEST_CASE("a server can be started and stopped again and again in quick succession", "[http]") {
   std::ostringstream quiet;
   ServerOptions options;
