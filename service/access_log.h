@@ -14,7 +14,7 @@ struct AccessRecord {
   std::string request_id;
   std::string method;
   std::string path;
-  std::string route;   // the matched route pattern, or "unmatched"
+  std::string route;  // the matched route pattern, or "unmatched"
   int status = 0;
   double duration_ms = 0.0;  // from the request head being read to the response being written
   std::uint64_t bytes = 0;   // response body size

@@ -31,11 +31,12 @@ using Clock = std::chrono::steady_clock;
 constexpr std::string_view kUnmatchedRoute = "unmatched";
 constexpr std::string_view kRequestIdHeader = "X-Request-Id";
 // Methods in the order an Allow header lists them; the first six can be routed.
-constexpr std::string_view kMethods[] = {"GET", "HEAD", "POST", "PUT", "PATCH", "DELETE", "OPTIONS"};
+constexpr std::string_view kMethods[] = {"GET",   "HEAD",   "POST",   "PUT",
+                                         "PATCH", "DELETE", "OPTIONS"};
 
 bool is_routable_method(std::string_view method) {
-  return method != "HEAD" && std::find(std::begin(kMethods), std::end(kMethods), method) !=
-                                 std::end(kMethods);
+  return method != "HEAD" &&
+         std::find(std::begin(kMethods), std::end(kMethods), method) != std::end(kMethods);
 }
 
 // "/v1/jobs/42" -> {"v1", "jobs", "42"}; "/" -> {""}.
@@ -214,8 +215,8 @@ struct HttpServer::RouteTable {
     HttpHandler handler;
   };
   struct Resolution {
-    const Route* route = nullptr;       // the route answering the method, if any
-    std::string pattern;                // the best pattern the path matches, "" if none
+    const Route* route = nullptr;      // the route answering the method, if any
+    std::string pattern;               // the best pattern the path matches, "" if none
     std::vector<std::string> allowed;  // the methods the path answers, in kMethods order
   };
 
@@ -283,9 +284,9 @@ class HttpServer::Listener {
   }
 
   int start() {
-    port_ = options_.port == 0 ? server_.bind_to_any_port(options_.host)
-                               : (server_.bind_to_port(options_.host, options_.port) ? options_.port
-                                                                                      : -1);
+    port_ = options_.port == 0
+                ? server_.bind_to_any_port(options_.host)
+                : (server_.bind_to_port(options_.host, options_.port) ? options_.port : -1);
     if (port_ < 0) {
       port_ = 0;
       throw std::runtime_error("cannot listen on " + options_.host + ":" +
@@ -410,11 +411,10 @@ class HttpServer::Listener {
       return !too_large;
     });
     if (complete) return true;
-    const HttpResponse problem =
-        too_large || res.status == 413
-            ? problem_response(413, body_limit_detail())
-            : problem_response(res.status >= 400 ? res.status : 400,
-                               "The request body could not be read.");
+    const HttpResponse problem = too_large || res.status == 413
+                                     ? problem_response(413, body_limit_detail())
+                                     : problem_response(res.status >= 400 ? res.status : 400,
+                                                        "The request body could not be read.");
     if (!too_large && res.status == 413) {
       copy_response(problem, res);  // the library skipped the declared body: the stream is intact
     } else {
@@ -458,7 +458,8 @@ class HttpServer::Listener {
     res.set_header(std::string(kRequestIdHeader), exchange.request_id);
     copy_response(problem_response(500,
                                    "The request could not be answered; the failure is logged "
-                                   "under request id " + exchange.request_id + "."),
+                                   "under request id " +
+                                       exchange.request_id + "."),
                   res);
   }
 
@@ -528,7 +529,8 @@ void HttpServer::add_route(const std::string& method, const std::string& pattern
   if (listener_ != nullptr) throw std::logic_error("routes must be added before start()");
   if (!is_routable_method(method)) throw std::invalid_argument("cannot route method " + method);
   std::vector<std::string> segments = split_segments(pattern);
-  if (segments.empty()) throw std::invalid_argument("route pattern must start with '/': " + pattern);
+  if (segments.empty())
+    throw std::invalid_argument("route pattern must start with '/': " + pattern);
   std::size_t literal_segments = 0;
   for (const std::string& segment : segments) {
     const bool has_brace = segment.find_first_of("{}") != std::string::npos;
@@ -559,8 +561,8 @@ HttpResponse HttpServer::handle(HttpRequest request) const {
   if (request.method == "OPTIONS") {
     response.status = 204;
   } else {
-    response = problem_response(405, request.method + " is not allowed on " + request.path +
-                                         "; allowed: " + allow + ".");
+    response = problem_response(
+        405, request.method + " is not allowed on " + request.path + "; allowed: " + allow + ".");
   }
   response.headers.emplace("Allow", allow);
   return response;

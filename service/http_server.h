@@ -19,11 +19,11 @@ struct ServerOptions {
   // Worker threads. A worker serves one connection at a time, for as long as the client keeps
   // it alive, so this is also the number of connections served at once; others wait queued.
   std::size_t threads = 16;
-  std::size_t max_body_bytes = 1 << 20;  // larger request bodies are answered 413
-  int read_timeout_s = 10;               // s a read of the request may stall before giving up
-  int write_timeout_s = 10;              // s a write of the response may stall
+  std::size_t max_body_bytes = 1 << 20;    // larger request bodies are answered 413
+  int read_timeout_s = 10;                 // s a read of the request may stall before giving up
+  int write_timeout_s = 10;                // s a write of the response may stall
   std::size_t keep_alive_max_count = 100;  // requests served on one connection before closing
-  int keep_alive_timeout_s = 2;  // s an idle kept-alive connection holds its worker
+  int keep_alive_timeout_s = 2;            // s an idle kept-alive connection holds its worker
   // Where the JSON access log lines go (nullptr: nowhere); must outlive the server.
   std::ostream* access_log = &std::cerr;
   // Where unexpected handler failures are described (nullptr: nowhere); must outlive the server.

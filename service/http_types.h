@@ -6,11 +6,10 @@
 #include <cctype>
 #include <functional>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 namespace indicial::service {
 
@@ -18,10 +17,9 @@ namespace indicial::service {
 struct CaseInsensitiveLess {
   using is_transparent = void;
   bool operator()(std::string_view a, std::string_view b) const {
-    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(),
-                                        [](unsigned char x, unsigned char y) {
-                                          return std::tolower(x) < std::tolower(y);
-                                        });
+    return std::lexicographical_compare(
+        a.begin(), a.end(), b.begin(), b.end(),
+        [](unsigned char x, unsigned char y) { return std::tolower(x) < std::tolower(y); });
   }
 };
 
@@ -79,7 +77,7 @@ struct HttpRequest {
 struct HttpResponse {
   int status = 200;
   std::string content_type = "application/json";  // sent as Content-Type when body is not empty
-  HttpHeaders headers;                              // extra headers (Location, Retry-After, ...)
+  HttpHeaders headers;                            // extra headers (Location, Retry-After, ...)
   std::string body;
 };
 

@@ -1,11 +1,10 @@
 // RFC 9457 problem details: the body of every error response (application/problem+json).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "http_types.h"
 #include "request_error.h"

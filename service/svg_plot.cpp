@@ -98,8 +98,8 @@ void render_panel(const PlotPanel& panel, int index, int top, int width, int hei
     const std::string y = px(sy(tick));
     svg += "<line x1=\"" + px(left) + "\" y1=\"" + y + "\" x2=\"" + px(right) + "\" y2=\"" + y +
            "\" stroke=\"#e0e0e0\"/>\n";
-    svg += "<text x=\"" + px(left - 6) + "\" y=\"" + px(sy(tick) + 4) +
-           "\" text-anchor=\"end\">" + tick_label(tick, y_ticks.step) + "</text>\n";
+    svg += "<text x=\"" + px(left - 6) + "\" y=\"" + px(sy(tick) + 4) + "\" text-anchor=\"end\">" +
+           tick_label(tick, y_ticks.step) + "</text>\n";
   }
   svg += "<rect x=\"" + px(left) + "\" y=\"" + px(plot_top) + "\" width=\"" + px(right - left) +
          "\" height=\"" + px(bottom - plot_top) + "\" fill=\"none\" stroke=\"#333\"/>\n";
@@ -113,9 +113,8 @@ void render_panel(const PlotPanel& panel, int index, int top, int width, int hei
   std::vector<std::string> colours;
   for (std::size_t s = 0; s < panel.series.size(); ++s) {
     const PlotSeries& series = panel.series[s];
-    const std::string colour = series.colour.empty()
-                                   ? kPalette[s % std::size(kPalette)]
-                                   : escape_xml(series.colour);
+    const std::string colour =
+        series.colour.empty() ? kPalette[s % std::size(kPalette)] : escape_xml(series.colour);
     colours.push_back(colour);
     const bool line = series.style != SeriesStyle::kMarkers;
     const bool markers = series.style != SeriesStyle::kLine;
@@ -155,8 +154,8 @@ void render_panel(const PlotPanel& panel, int index, int top, int width, int hei
              px(y) + "\" stroke=\"" + colours[s] + "\" stroke-width=\"2\"/>\n";
     }
     if (panel.series[s].style != SeriesStyle::kLine) {
-      svg += "<circle cx=\"" + px(x + 11) + "\" cy=\"" + px(y) + "\" r=\"3\" fill=\"" +
-             colours[s] + "\"/>\n";
+      svg += "<circle cx=\"" + px(x + 11) + "\" cy=\"" + px(y) + "\" r=\"3\" fill=\"" + colours[s] +
+             "\"/>\n";
     }
     svg += "<text x=\"" + px(x + 28) + "\" y=\"" + px(y + 4) + "\">" +
            escape_xml(panel.series[s].name) + "</text>\n";
@@ -191,12 +190,15 @@ AxisTicks nice_ticks(double low, double high, int target) {
   // k * mantissa * 10^exponent, divided rather than multiplied by a power of ten when the
   // exponent is negative, is the double nearest the decimal tick (3 * 0.1 is not 0.3).
   const double power = std::pow(10.0, std::abs(exponent));
-  const auto tick = [&](double k) { return exponent < 0 ? k * mantissa / power : k * mantissa * power; };
+  const auto tick = [&](double k) {
+    return exponent < 0 ? k * mantissa / power : k * mantissa * power;
+  };
   AxisTicks ticks;
   ticks.step = tick(1.0);
   const double first = std::floor(low / ticks.step + 1e-10);
   const double last = std::ceil(high / ticks.step - 1e-10);
-  for (double k = first; k <= last + 0.5; k += 1.0) ticks.values.push_back(k == 0.0 ? 0.0 : tick(k));
+  for (double k = first; k <= last + 0.5; k += 1.0)
+    ticks.values.push_back(k == 0.0 ? 0.0 : tick(k));
   return ticks;
 }
 
@@ -205,11 +207,21 @@ std::string escape_xml(std::string_view text) {
   escaped.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      case '\'': escaped += "&apos;"; break;
+      case '&':
+        escaped += "&amp;";
+        break;
+      case '<':
+        escaped += "&lt;";
+        break;
+      case '>':
+        escaped += "&gt;";
+        break;
+      case '"':
+        escaped += "&quot;";
+        break;
+      case '\'':
+        escaped += "&apos;";
+        break;
       default:
         const bool control = static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n';
         escaped += control ? ' ' : c;

@@ -70,7 +70,8 @@ Figures hammer(bool access_log, int client_threads, double seconds) {
   for (const auto& mine : latencies) all.insert(all.end(), mine.begin(), mine.end());
   std::sort(all.begin(), all.end());
   const auto quantile = [&](double q) {
-    return all.empty() ? 0.0 : all[static_cast<std::size_t>(q * static_cast<double>(all.size() - 1))];
+    return all.empty() ? 0.0
+                       : all[static_cast<std::size_t>(q * static_cast<double>(all.size() - 1))];
   };
   return {static_cast<double>(all.size()) / elapsed, quantile(0.50), quantile(0.99), failures};
 }
@@ -84,9 +85,10 @@ int main(int argc, char** argv) {
               client_threads, seconds);
   for (bool access_log : {true, false}) {
     const Figures figures = hammer(access_log, client_threads, seconds);
-    std::printf("  access log %-3s  %9.0f requests/s   p50 %7.1f us   p99 %7.1f us   failures %ld\n",
-                access_log ? "on" : "off", figures.requests_per_second, figures.p50_us,
-                figures.p99_us, figures.failures);
+    std::printf(
+        "  access log %-3s  %9.0f requests/s   p50 %7.1f us   p99 %7.1f us   failures %ld\n",
+        access_log ? "on" : "off", figures.requests_per_second, figures.p50_us, figures.p99_us,
+        figures.failures);
   }
   return 0;
 }

@@ -1,10 +1,11 @@
+#include "http_server.h"
+
 #include <arpa/inet.h>
+#include <httplib.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/time.h>
 #include <unistd.h>
-
-#include <httplib.h>
 
 #include <atomic>
 #include <catch2/catch.hpp>
@@ -16,7 +17,6 @@
 #include <thread>
 #include <vector>
 
-#include "http_server.h"
 #include "problem.h"
 
 using indicial::service::HttpRequest;
@@ -46,15 +46,15 @@ struct TestServer {
                                  {"q", request.query("q").value_or("")}});
     });
     server.add_route("GET", "/v1/items/{id}/parts/{part}", [](const HttpRequest& request) {
-      return json_response(200, {{"id", request.path_param("id")},
-                                 {"part", request.path_param("part")}});
+      return json_response(
+          200, {{"id", request.path_param("id")}, {"part", request.path_param("part")}});
     });
     server.add_route("GET", "/v1/items/special", [](const HttpRequest&) {
       return json_response(200, {{"special", true}});
     });
     server.add_route("POST", "/v1/echo", [](const HttpRequest& request) {
-      return json_response(200, {{"bytes", request.body.size()},
-                                 {"content_type", request.content_type()}});
+      return json_response(
+          200, {{"bytes", request.body.size()}, {"content_type", request.content_type()}});
     });
     server.add_route("GET", "/v1/conflict", [](const HttpRequest&) {
       return problem_response(409, "the job has not finished");
@@ -64,9 +64,8 @@ struct TestServer {
       response.status = 404;
       return response;
     });
-    server.add_route("GET", "/v1/throw", [](const HttpRequest&) -> HttpResponse {
-      throw std::runtime_error(kSecret);
-    });
+    server.add_route("GET", "/v1/throw",
+                     [](const HttpRequest&) -> HttpResponse { throw std::runtime_error(kSecret); });
     server.add_route("GET", "/v1/slow", [](const HttpRequest&) {
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
       return json_response(200, {{"slow", true}});
@@ -212,11 +211,11 @@ TEST_CASE("chunked and compressed bodies are counted against max_body_bytes as t
 
   // An endless chunked body: the server answers once the limit is passed and hangs up instead
   // of reading on (the library alone reads chunked bodies without any limit).
-  const std::string reply = exchange_raw(
-      test.port,
-      "POST /v1/echo HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-      "Transfer-Encoding: chunked\r\n\r\n400\r\n" + std::string(1024, 'x') + "\r\n400\r\n" +
-          std::string(1024, 'x') + "\r\n");
+  const std::string reply =
+      exchange_raw(test.port,
+                   "POST /v1/echo HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                   "Transfer-Encoding: chunked\r\n\r\n400\r\n" +
+                       std::string(1024, 'x') + "\r\n400\r\n" + std::string(1024, 'x') + "\r\n");
   CHECK(reply.rfind("HTTP/1.1 413 ", 0) == 0);
   CHECK(reply.find("Connection: close") != std::string::npos);
   CHECK(reply.find("application/problem+json") != std::string::npos);
@@ -245,14 +244,14 @@ TEST_CASE("badly framed bodies are refused before they are read", "[http]") {
   CHECK(get_body.rfind("HTTP/1.1 400 ", 0) == 0);
   CHECK(get_body.find("Connection: close") != std::string::npos);
 
-  const std::string bad_length = exchange_raw(
-      test.port, "POST /v1/echo HTTP/1.1\r\nHost: x\r\nContent-Length: -1\r\n\r\nabc");
+  const std::string bad_length =
+      exchange_raw(test.port, "POST /v1/echo HTTP/1.1\r\nHost: x\r\nContent-Length: -1\r\n\r\nabc");
   CHECK(bad_length.rfind("HTTP/1.1 400 ", 0) == 0);
 
-  const std::string smuggled = exchange_raw(
-      test.port,
-      "POST /v1/echo HTTP/1.1\r\nHost: x\r\nContent-Length: 3\r\n"
-      "Transfer-Encoding: chunked\r\n\r\n0\r\n\r\n");
+  const std::string smuggled =
+      exchange_raw(test.port,
+                   "POST /v1/echo HTTP/1.1\r\nHost: x\r\nContent-Length: 3\r\n"
+                   "Transfer-Encoding: chunked\r\n\r\n0\r\n\r\n");
   CHECK(smuggled.rfind("HTTP/1.1 400 ", 0) == 0);
 
   const std::string trace =
@@ -330,14 +329,16 @@ TEST_CASE("metrics and the access log count requests by route pattern, method an
   test.server.stop();  // the last log lines are written after the responses are sent
   auto& metrics = test.server.metrics();
   const std::string requests = "indicial_http_requests_total";
-  CHECK(metrics.value(requests, {{"route", "/v1/items/{id}"}, {"method", "GET"}, {"status", "200"}}) ==
-        3);
-  CHECK(metrics.value(requests, {{"route", "unmatched"}, {"method", "GET"}, {"status", "404"}}) == 1);
+  CHECK(metrics.value(requests,
+                      {{"route", "/v1/items/{id}"}, {"method", "GET"}, {"status", "200"}}) == 3);
+  CHECK(metrics.value(requests, {{"route", "unmatched"}, {"method", "GET"}, {"status", "404"}}) ==
+        1);
   CHECK(metrics.value(requests,
                       {{"route", "/v1/items/{id}"}, {"method", "DELETE"}, {"status", "405"}}) == 1);
   const std::string exposition = metrics.exposition();
-  CHECK(exposition.find("indicial_http_request_duration_seconds_count{route=\"/v1/items/{id}\"} 4") !=
-        std::string::npos);
+  CHECK(
+      exposition.find("indicial_http_request_duration_seconds_count{route=\"/v1/items/{id}\"} 4") !=
+      std::string::npos);
 
   std::istringstream lines(test.access_log.str());
   std::string line;
@@ -346,8 +347,8 @@ TEST_CASE("metrics and the access log count requests by route pattern, method an
   while (std::getline(lines, line)) {
     const json record = json::parse(line);
     ++total;
-    for (const char* key : {"time", "request_id", "method", "path", "route", "status",
-                            "duration_ms", "bytes"}) {
+    for (const char* key :
+         {"time", "request_id", "method", "path", "route", "status", "duration_ms", "bytes"}) {
       CHECK(record.contains(key));
     }
     if (record.at("route") == "/v1/items/{id}" && record.at("status") == 200) {
@@ -393,7 +394,7 @@ TEST_CASE("stalled and idle connections give their worker back after the timeout
   const int port = server.start();
   const auto answered_by_the_only_worker = [&] {
     httplib::Client client("127.0.0.1", port);
-    client.set_read_timeout(4, 0);  // less than the library's default keep-alive of 5 s
+    client.set_read_timeout(2, 500000);  // less than the library's default keep-alive of 5 s
     const auto result = client.Get("/ping");
     return result && result->status == 200;
   };

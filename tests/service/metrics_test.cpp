@@ -1,3 +1,5 @@
+#include "metrics.h"
+
 #include <catch2/catch.hpp>
 #include <regex>
 #include <sstream>
@@ -5,8 +7,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-#include "metrics.h"
 
 using indicial::service::Metrics;
 
@@ -41,14 +41,14 @@ TEST_CASE("the exposition lists each family once with its HELP and TYPE lines", 
   CHECK(metrics.value("indicial_never_set") == 0);
 }
 
-TEST_CASE("request durations fill cumulative buckets whose +Inf bucket is the count",
-          "[metrics]") {
+TEST_CASE("request durations fill cumulative buckets whose +Inf bucket is the count", "[metrics]") {
   Metrics metrics;
   for (double seconds : {0.0007, 0.003, 0.2, 20.0}) {
     metrics.observe_request("/v1/fits/{id}", "GET", 200, seconds);
   }
   const std::string text = metrics.exposition();
-  const std::string bucket = "indicial_http_request_duration_seconds_bucket{route=\"/v1/fits/{id}\",le=";
+  const std::string bucket =
+      "indicial_http_request_duration_seconds_bucket{route=\"/v1/fits/{id}\",le=";
   CHECK(sample(text, bucket + "\"0.0005\"}") == "0");
   CHECK(sample(text, bucket + "\"0.001\"}") == "1");
   CHECK(sample(text, bucket + "\"0.0025\"}") == "1");
@@ -57,12 +57,16 @@ TEST_CASE("request durations fill cumulative buckets whose +Inf bucket is the co
   CHECK(sample(text, bucket + "\"0.25\"}") == "3");
   CHECK(sample(text, bucket + "\"10\"}") == "3");
   CHECK(sample(text, bucket + "\"+Inf\"}") == "4");
-  CHECK(std::stod(sample(text, "indicial_http_request_duration_seconds_sum{route=\"/v1/fits/{id}\"}")) ==
+  CHECK(std::stod(
+            sample(text, "indicial_http_request_duration_seconds_sum{route=\"/v1/fits/{id}\"}")) ==
         Approx(0.0007 + 0.003 + 0.2 + 20.0));
-  CHECK(sample(text, "indicial_http_request_duration_seconds_count{route=\"/v1/fits/{id}\"}") == "4");
-  CHECK(sample(text, "indicial_http_requests_total{method=\"GET\",route=\"/v1/fits/{id}\","
-                     "status=\"200\"}") == "4");
-  CHECK(text.find("# TYPE indicial_http_request_duration_seconds histogram\n") != std::string::npos);
+  CHECK(sample(text, "indicial_http_request_duration_seconds_count{route=\"/v1/fits/{id}\"}") ==
+        "4");
+  CHECK(sample(text,
+               "indicial_http_requests_total{method=\"GET\",route=\"/v1/fits/{id}\","
+               "status=\"200\"}") == "4");
+  CHECK(text.find("# TYPE indicial_http_request_duration_seconds histogram\n") !=
+        std::string::npos);
 }
 
 TEST_CASE("every exposition line is a comment or a well-formed sample", "[metrics]") {
@@ -90,14 +94,16 @@ TEST_CASE("label values and help texts are escaped", "[metrics]") {
   metrics.increment_counter("indicial_odd_total", "Backslash \\ and\nnewline.",
                             {{"what", "a\"b\\c\nd"}});
   const std::string text = metrics.exposition();
-  CHECK(text.find("# HELP indicial_odd_total Backslash \\\\ and\\nnewline.\n") != std::string::npos);
+  CHECK(text.find("# HELP indicial_odd_total Backslash \\\\ and\\nnewline.\n") !=
+        std::string::npos);
   CHECK(text.find("indicial_odd_total{what=\"a\\\"b\\\\c\\nd\"} 1\n") != std::string::npos);
 }
 
 TEST_CASE("malformed names, type clashes and decreasing counters are refused", "[metrics]") {
   Metrics metrics;
   CHECK_THROWS_AS(metrics.set_gauge("1_starts_with_digit", "x", 1), std::invalid_argument);
-  CHECK_THROWS_AS(metrics.set_gauge("ok_name", "x", 1, {{"bad-label", "v"}}), std::invalid_argument);
+  CHECK_THROWS_AS(metrics.set_gauge("ok_name", "x", 1, {{"bad-label", "v"}}),
+                  std::invalid_argument);
   metrics.set_gauge("indicial_depth", "x", 1);
   CHECK_THROWS_AS(metrics.increment_counter("indicial_depth", "x"), std::invalid_argument);
   CHECK_THROWS_AS(metrics.increment_counter("indicial_things_total", "x", {}, -1),

@@ -1,10 +1,10 @@
+#include "svg_plot.h"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
-
-#include "svg_plot.h"
 
 using indicial::service::escape_xml;
 using indicial::service::nice_ticks;
@@ -51,8 +51,8 @@ bool is_well_formed(const std::string& svg) {
     }
     if (end >= svg.size()) return false;
     const std::string tag = svg.substr(at + 1, end - at - 1);
-    const std::string name = tag.substr(tag[0] == '/' ? 1 : 0, tag.find_first_of(" /", 1) -
-                                                                   (tag[0] == '/' ? 1 : 0));
+    const std::string name =
+        tag.substr(tag[0] == '/' ? 1 : 0, tag.find_first_of(" /", 1) - (tag[0] == '/' ? 1 : 0));
     if (tag[0] == '/') {
       if (open.empty() || open.back() != name) return false;
       open.pop_back();
@@ -120,8 +120,8 @@ TEST_CASE("markers draw a dot per point and lines break at missing values", "[sv
 
 TEST_CASE("ticks are 1-2-5 multiples covering the data range", "[svg]") {
   const std::vector<std::pair<double, double>> ranges = {
-      {0.0, 1.0},   {0.0, 0.1},   {-3.7, 12.2}, {1e-6, 3e-6}, {-1e5, 1e5},
-      {0.3, 0.7},   {99.0, 101.}, {-0.002, -0.0015}, {0.0, 0.0004}, {42.0, 42.0}};
+      {0.0, 1.0}, {0.0, 0.1},   {-3.7, 12.2},      {1e-6, 3e-6},  {-1e5, 1e5},
+      {0.3, 0.7}, {99.0, 101.}, {-0.002, -0.0015}, {0.0, 0.0004}, {42.0, 42.0}};
   for (const auto& [low, high] : ranges) {
     for (int target : {4, 5, 8}) {
       INFO("range [" << low << ", " << high << "], " << target << " intervals");
