@@ -5,14 +5,16 @@
 #include <iostream>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "coefficients_request.h"
 #include "json_reader.h"
+#include "operations.h"
 #include "service_limits.h"
+#include "store.h"
 
 namespace indicial::service {
 namespace {
@@ -24,11 +26,35 @@ struct CommandOptions {
 
 using DocumentCommand = std::function<nlohmann::json(const nlohmann::json&, const CommandOptions&)>;
 
+// The store of --db, opened once per process.
+Store* store_of(const CommandOptions& options) {
+  static std::unique_ptr<Store> store;
+  if (!options.db) return nullptr;
+  if (!store) store = Store::open(*options.db);
+  return store.get();
+}
+
 const std::map<std::string, DocumentCommand>& document_commands() {
   static const std::map<std::string, DocumentCommand> commands = {
       {"coefficients",
        [](const nlohmann::json& body, const CommandOptions&) {
-         return coefficients_response(read_coefficients_request(body, Limits::from_environment()));
+         return run_coefficients(body, Limits::from_environment());
+       }},
+      {"fit",
+       [](const nlohmann::json& body, const CommandOptions& options) {
+         return run_fit(body, Limits::from_environment(), store_of(options)).document;
+       }},
+      {"march",
+       [](const nlohmann::json& body, const CommandOptions& options) {
+         return run_job(body, Limits::from_environment(), store_of(options), nullptr).value();
+       }},
+      {"stability",
+       [](const nlohmann::json& body, const CommandOptions& options) {
+         return run_stability(body, Limits::from_environment(), store_of(options));
+       }},
+      {"forces",
+       [](const nlohmann::json& body, const CommandOptions& options) {
+         return run_forces(body, Limits::from_environment(), store_of(options));
        }},
   };
   return commands;

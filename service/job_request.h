@@ -1,0 +1,31 @@
+// POST /v1/jobs and `indicial march`: the time-marching request and its result document.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
+
+#include "indicial/march.h"
+#include "rotor_request.h"
+
+namespace indicial::service {
+
+struct JobRequest {
+  RotorRequest rotor;
+  FlowConditions flow;
+  std::vector<BladeProperties> structure;  // per blade, mistuning applied
+  InitialConditions initial;               // SI, radians
+  MarchSettings settings;
+  std::optional<EngineOrderForcing> forcing;
+};
+
+// Reads and checks the job request; the fit is obtained (cached in `store` when given).
+JobRequest read_job_request(const nlohmann::json& body, const Limits& limits, Store* store);
+
+// The checks of read_job_request that need no fit: sizes, limits, output volume.
+void check_job_limits(const nlohmann::json& body, const Limits& limits);
+
+// Marches the job; nullopt when `progress` cancelled it.
+std::optional<nlohmann::json> march_document(const JobRequest& job, const ProgressCallback& progress);
+
+}  // namespace indicial::service
