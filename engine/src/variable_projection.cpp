@@ -13,9 +13,9 @@ namespace indicial::detail {
 namespace {
 
 // Ranges of the decay rates relative to the largest sampled |k|.
-constexpr double kStartLow = 1e-3;   // starts: [1e-3, 2] * max|k|, i.e. [0.01, 20] at k_max 10
+constexpr double kStartLow = 1e-3;  // starts: [1e-3, 2] * max|k|, i.e. [0.01, 20] at k_max 10
 constexpr double kStartHigh = 2.0;
-constexpr double kBoundLow = 1e-3;   // the optimised decay rates stay in [1e-3, 10] * max|k|
+constexpr double kBoundLow = 1e-3;  // the optimised decay rates stay in [1e-3, 10] * max|k|
 constexpr double kBoundHigh = 10.0;
 constexpr double kDistinctStarts = 0.5;  // refined starts differ by this much in some ln mu
 
@@ -66,8 +66,8 @@ ActiveSet binding_constraints(const PoleBounds& bounds, const Eigen::VectorXd& t
   const Eigen::Index poles = theta.size();
   ActiveSet active;
   for (Eigen::Index i = 0; i < poles; ++i) {
-    const bool joined = i > 0 && theta(i) - theta(i - 1) <= bounds.gap + kTight &&
-                        step(i) < step(i - 1);
+    const bool joined =
+        i > 0 && theta(i) - theta(i - 1) <= bounds.gap + kTight && step(i) < step(i - 1);
     if (!joined) active.at_bound[active.blocks++] = false;
     active.block_of[i] = active.blocks - 1;
   }
@@ -108,8 +108,8 @@ class ProjectedResidual {
   using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
   static constexpr bool kReal = std::is_same_v<Scalar, double>;
 
-  ProjectedResidual(CoefficientForm form, const Eigen::VectorXcd& p,
-                    const Eigen::VectorXcd& values, int poles)
+  ProjectedResidual(CoefficientForm form, const Eigen::VectorXcd& p, const Eigen::VectorXcd& values,
+                    int poles)
       : form_(form),
         p_(p),
         rows_(kReal ? 2 * p.size() : p.size()),
@@ -126,7 +126,8 @@ class ProjectedResidual {
     const int terms = polynomial_terms(form);
     Eigen::MatrixXcd polynomial(p.size(), terms);
     for (Eigen::Index n = 0; n < p.size(); ++n) {
-      for (int power = 0; power < terms; ++power) polynomial(n, power) = polynomial_term(p(n), power);
+      for (int power = 0; power < terms; ++power)
+        polynomial(n, power) = polynomial_term(p(n), power);
     }
     Matrix fixed(rows_, terms);
     load(polynomial, fixed);
@@ -163,9 +164,10 @@ class ProjectedResidual {
   // gradient = Re(J^H r), with Kaufman's Jacobian J_i = -P_perp (dA/dtheta_i) a.
   void linearise(Eigen::MatrixXd& normal, Eigen::VectorXd& gradient) {
     const Eigen::Index poles = mu_.size();
-    lag_coefficients_ =
-        qr_.matrixQR().topLeftCorner(poles, poles).template triangularView<Eigen::Upper>().solve(
-            projection_);
+    lag_coefficients_ = qr_.matrixQR()
+                            .topLeftCorner(poles, poles)
+                            .template triangularView<Eigen::Upper>()
+                            .solve(projection_);
     for (Eigen::Index i = 0; i < poles; ++i) {
       for (Eigen::Index n = 0; n < p_.size(); ++n) {
         column_(n) = mu_(i) * lag_term_rate_derivative(form_, p_(n), mu_(i));
@@ -193,9 +195,7 @@ class ProjectedResidual {
   void project_out_fixed(Eigen::Ref<Vector> v) const {
     v -= fixed_basis_ * (fixed_basis_.adjoint() * v);
   }
-  void project_out_lag(Eigen::Ref<Vector> v) const {
-    v -= lag_basis_ * (lag_basis_.adjoint() * v);
-  }
+  void project_out_lag(Eigen::Ref<Vector> v) const { v -= lag_basis_ * (lag_basis_.adjoint() * v); }
 
   CoefficientForm form_;
   Eigen::VectorXcd p_;
@@ -217,8 +217,7 @@ class ProjectedResidual {
 
 // Levenberg-Marquardt on ||r(theta)||^2 with every trial projected onto the feasible set and
 // the steps taken on the face of the binding constraints (so that poles held at the minimum
-// ratio move together instead of zig-zagging); theta is refined in place and
-// its cost returned.
+// ratio move together instead of zig-zagging); theta is refined in place and its cost returned.
 template <typename Scalar>
 double refine(ProjectedResidual<Scalar>& residual, const PoleBounds& bounds, int max_iterations,
               Eigen::VectorXd& theta) {
@@ -238,8 +237,8 @@ double refine(ProjectedResidual<Scalar>& residual, const PoleBounds& bounds, int
   for (int iteration = 0; iteration < max_iterations && cost > exact; ++iteration) {
     // The free step names the binding constraints; the step on their face follows.
     const Eigen::VectorXd free_step = face_step(normal, gradient, damping, unconstrained);
-    trial = theta + face_step(normal, gradient, damping,
-                              binding_constraints(bounds, theta, free_step));
+    trial =
+        theta + face_step(normal, gradient, damping, binding_constraints(bounds, theta, free_step));
     project_onto_feasible(bounds, trial);
     const double step = (trial - theta).cwiseAbs().maxCoeff();
     if (!(step > kSmallestStep)) break;
@@ -258,33 +257,39 @@ double refine(ProjectedResidual<Scalar>& residual, const PoleBounds& bounds, int
   return cost;
 }
 
-// The ascending I-subsets of a log-spaced grid, then log-uniform pseudo-random sets.
-std::vector<Eigen::VectorXd> starting_points(int poles, double k_max,
-                                             const RationalFitOptions& options,
-                                             const PoleBounds& bounds) {
+// ln mu of the log-spaced starting grid.
+std::vector<double> starting_grid(double k_max, int points) {
   const double low = std::log(kStartLow * k_max);
   const double high = std::log(kStartHigh * k_max);
-  std::vector<double> grid(options.grid_points);
-  for (int g = 0; g < options.grid_points; ++g) {
-    grid[g] = options.grid_points == 1 ? 0.5 * (low + high)
-                                       : low + (high - low) * g / (options.grid_points - 1);
+  std::vector<double> grid(points);
+  for (int g = 0; g < points; ++g) {
+    grid[g] = points == 1 ? 0.5 * (low + high) : low + (high - low) * g / (points - 1);
   }
+  return grid;
+}
+
+// The ascending I-subsets of the grid, then log-uniform pseudo-random sets over its range.
+std::vector<Eigen::VectorXd> starting_points(int poles, const std::vector<double>& grid,
+                                             double k_max, const RationalFitOptions& options,
+                                             const PoleBounds& bounds) {
+  const int points = static_cast<int>(grid.size());
   std::vector<Eigen::VectorXd> starts;
   std::vector<int> subset(poles);
   std::iota(subset.begin(), subset.end(), 0);
-  while (poles <= options.grid_points) {
+  while (poles <= points) {
     Eigen::VectorXd theta(poles);
     for (int i = 0; i < poles; ++i) theta(i) = grid[subset[i]];
     project_onto_feasible(bounds, theta);
     starts.push_back(theta);
     int i = poles - 1;  // the next subset in lexicographic order
-    while (i >= 0 && subset[i] == options.grid_points - poles + i) --i;
+    while (i >= 0 && subset[i] == points - poles + i) --i;
     if (i < 0) break;
     ++subset[i];
     for (int j = i + 1; j < poles; ++j) subset[j] = subset[j - 1] + 1;
   }
   std::mt19937_64 generator(options.seed);
-  std::uniform_real_distribution<double> log_rate(low, high);
+  std::uniform_real_distribution<double> log_rate(std::log(kStartLow * k_max),
+                                                  std::log(kStartHigh * k_max));
   for (int s = 0; s < options.random_starts; ++s) {
     Eigen::VectorXd theta(poles);
     for (int i = 0; i < poles; ++i) theta(i) = log_rate(generator);
@@ -295,42 +300,82 @@ std::vector<Eigen::VectorXd> starting_points(int poles, double k_max,
   return starts;
 }
 
-// Screen every start by its cost, refine the best mutually distinct ones, keep the best.
+// Two poles held together at the minimum ratio are the typical poor local minimum (they mimic
+// a double pole). The starts that move the upper pole of each such pair to every grid rate.
+std::vector<Eigen::VectorXd> split_merged_poles(const Eigen::VectorXd& theta,
+                                                const std::vector<double>& grid,
+                                                const PoleBounds& bounds) {
+  constexpr double kMerged = 1e-8;
+  std::vector<Eigen::VectorXd> starts;
+  for (Eigen::Index i = 1; i < theta.size(); ++i) {
+    if (theta(i) - theta(i - 1) > bounds.gap + kMerged) continue;
+    for (double rate : grid) {
+      Eigen::VectorXd start = theta;
+      start(i) = rate;
+      std::sort(start.begin(), start.end());
+      project_onto_feasible(bounds, start);
+      starts.push_back(start);
+    }
+  }
+  return starts;
+}
+
+struct Candidate {
+  Eigen::VectorXd theta;
+  double cost = INFINITY;
+};
+
+// Screen the starts by their cost, refine the best `count` mutually distinct ones and keep the
+// best result in `best`.
 template <typename Scalar>
-Eigen::VectorXd search(CoefficientForm form, const Eigen::VectorXcd& p,
-                       const Eigen::VectorXcd& values, int poles,
-                       const RationalFitOptions& options) {
-  const double k_max = p.cwiseAbs().maxCoeff();
-  const PoleBounds bounds{std::log(options.min_pole_ratio), std::log(kBoundLow * k_max),
-                          std::log(kBoundHigh * k_max)};
-  ProjectedResidual<Scalar> residual(form, p, values, poles);
-  std::vector<Eigen::VectorXd> starts = starting_points(poles, k_max, options, bounds);
+void refine_best_starts(ProjectedResidual<Scalar>& residual, const PoleBounds& bounds,
+                        const std::vector<Eigen::VectorXd>& starts, int count, int max_iterations,
+                        Candidate& best) {
   std::vector<double> start_cost(starts.size());
   for (std::size_t s = 0; s < starts.size(); ++s) start_cost[s] = residual.cost(starts[s]);
   std::vector<std::size_t> order(starts.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(),
             [&](std::size_t l, std::size_t r) { return start_cost[l] < start_cost[r]; });
-
   std::vector<std::size_t> chosen;
   for (std::size_t s : order) {
-    if (static_cast<int>(chosen.size()) == options.refined_starts) break;
+    if (static_cast<int>(chosen.size()) == count) break;
     const bool distinct = std::all_of(chosen.begin(), chosen.end(), [&](std::size_t c) {
       return (starts[s] - starts[c]).cwiseAbs().maxCoeff() > kDistinctStarts;
     });
-    if (distinct) chosen.push_back(s);
-  }
-  Eigen::VectorXd best;
-  double best_cost = INFINITY;
-  for (std::size_t s : chosen) {
+    if (!distinct) continue;
+    chosen.push_back(s);
     Eigen::VectorXd theta = starts[s];
-    const double cost = refine(residual, bounds, options.max_iterations, theta);
-    if (cost < best_cost) {
-      best_cost = cost;
-      best = theta;
-    }
+    const double cost = refine(residual, bounds, max_iterations, theta);
+    if (best.theta.size() == 0 || cost < best.cost) best = {theta, cost};
   }
-  return best;
+}
+
+// Multi-start search, then attempts to part merged poles while they pay.
+template <typename Scalar>
+Eigen::VectorXd search(CoefficientForm form, const Eigen::VectorXcd& p,
+                       const Eigen::VectorXcd& values, int poles,
+                       const RationalFitOptions& options) {
+  constexpr int kSplitAttempts = 2;
+  constexpr int kSplitStarts = 2;  // refined starts per attempt
+  constexpr int kSplitRates = 8;   // grid rates a merged pole is moved to
+  const double k_max = p.cwiseAbs().maxCoeff();
+  const PoleBounds bounds{std::log(options.min_pole_ratio), std::log(kBoundLow * k_max),
+                          std::log(kBoundHigh * k_max)};
+  ProjectedResidual<Scalar> residual(form, p, values, poles);
+  const std::vector<double> grid = starting_grid(k_max, options.grid_points);
+  const std::vector<double> split_grid = starting_grid(k_max, kSplitRates);
+  Candidate best;
+  refine_best_starts(residual, bounds, starting_points(poles, grid, k_max, options, bounds),
+                     options.refined_starts, options.max_iterations, best);
+  for (int attempt = 0; attempt < kSplitAttempts; ++attempt) {
+    const std::vector<Eigen::VectorXd> starts = split_merged_poles(best.theta, split_grid, bounds);
+    if (starts.empty()) break;
+    const double previous = best.cost;
+    refine_best_starts(residual, bounds, starts, kSplitStarts, options.max_iterations, best);
+    if (!(best.cost < previous)) break;
+  }
+  return best.theta;
 }
 
 }  // namespace

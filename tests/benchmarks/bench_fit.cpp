@@ -4,6 +4,9 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <ctime>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "indicial/rational_fit.h"
@@ -34,17 +37,32 @@ Complex coefficient(int which, double beta, double k) {
                        std::exp(-0.05 * kJ * k * std::sin(beta));
   const Complex p = kJ * k;
   switch (which) {
-    case 0: return -kPi * lift - kPi * p / 4.0;                               // C_Lh
-    case 1: return -kPi * lift * (1.0 + p / 2.0) - kPi * p / 4.0;             // C_La
-    case 2: return -0.25 * kPi * lift + 0.1 * p;                              // C_Mh
-    default: return -0.25 * kPi * lift * (1.0 + p / 2.0) - kPi * p * p / 128.0;  // C_Ma
+    case 0:
+      return -kPi * lift - kPi * p / 4.0;  // C_Lh
+    case 1:
+      return -kPi * lift * (1.0 + p / 2.0) - kPi * p / 4.0;  // C_La
+    case 2:
+      return -0.25 * kPi * lift + 0.1 * p;  // C_Mh
+    default:
+      return -0.25 * kPi * lift * (1.0 + p / 2.0) - kPi * p * p / 128.0;  // C_Ma
   }
 }
 
 struct Figures {
-  double seconds = 0.0;
+  double seconds = 0.0;      // wall clock
+  double cpu_seconds = 0.0;  // processor time of this program
   double worst_error = 0.0;
 };
+
+// Wall-clock and processor time of `work`.
+template <typename Work>
+std::pair<double, double> timed(Work work) {
+  const auto wall = std::chrono::steady_clock::now();
+  const std::clock_t cpu = std::clock();
+  work();
+  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count(),
+          static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC};
+}
 
 Figures fit_rotor(int phase_angles, const indicial::RationalFitOptions& base) {
   std::vector<double> k(101);
@@ -64,12 +82,12 @@ Figures fit_rotor(int phase_angles, const indicial::RationalFitOptions& base) {
     }
   }
   Figures figures;
-  const auto start = std::chrono::steady_clock::now();
-  for (std::size_t f = 0; f < samples.size(); ++f) {
-    const auto fit = indicial::fit_rational(forms[f], k, samples[f], options[f]);
-    figures.worst_error = std::max(figures.worst_error, fit.max_error);
-  }
-  figures.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::tie(figures.seconds, figures.cpu_seconds) = timed([&] {
+    for (std::size_t f = 0; f < samples.size(); ++f) {
+      const auto fit = indicial::fit_rational(forms[f], k, samples[f], options[f]);
+      figures.worst_error = std::max(figures.worst_error, fit.max_error);
+    }
+  });
   return figures;
 }
 
@@ -78,17 +96,18 @@ Figures fit_rotor(int phase_angles, const indicial::RationalFitOptions& base) {
 int main() {
   indicial::RationalFitOptions two_poles;
   two_poles.poles = 2;
-  for (int phase_angles : {4, 64}) {
-    const Figures figures = fit_rotor(phase_angles, two_poles);
-    std::printf("%3d fits, 2 poles: %8.2f ms total, %6.3f ms per fit, worst max error %.2e\n",
-                4 * phase_angles, 1e3 * figures.seconds, 1e3 * figures.seconds / (4 * phase_angles),
-                figures.worst_error);
-  }
   indicial::RationalFitOptions three_poles = two_poles;
   three_poles.poles = 3;
-  const Figures three = fit_rotor(4, three_poles);
-  std::printf(" 16 fits, 3 poles: %8.2f ms total, worst max error %.2e\n", 1e3 * three.seconds,
-              three.worst_error);
+  for (const auto& options : {two_poles, three_poles}) {
+    for (int phase_angles : {4, 64}) {
+      const Figures figures = fit_rotor(phase_angles, options);
+      std::printf(
+          "%3d fits, %d poles: %8.2f ms wall, %8.2f ms cpu, %6.3f ms cpu per fit, "
+          "worst max error %.2e\n",
+          4 * phase_angles, options.poles, 1e3 * figures.seconds, 1e3 * figures.cpu_seconds,
+          1e3 * figures.cpu_seconds / (4 * phase_angles), figures.worst_error);
+    }
+  }
 
   std::vector<double> k(101);
   std::vector<Complex> values(101);
@@ -100,10 +119,12 @@ int main() {
   automatic.poles = 0;
   automatic.tolerance = 1e-9;  // out of reach: every pole count up to 4 is tried
   automatic.real_coefficients = true;
-  const auto start = std::chrono::steady_clock::now();
-  const auto fit = indicial::fit_rational(CoefficientForm::bending, k, values, automatic);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("auto fit (1..4 poles): %.2f ms, %d poles, max error %.2e, condition %.2e\n",
-              1e3 * seconds, fit.poles(), fit.max_error, fit.condition_number);
+  indicial::RationalFit fit;
+  const auto [seconds, cpu_seconds] =
+      timed([&] { fit = indicial::fit_rational(CoefficientForm::bending, k, values, automatic); });
+  std::printf(
+      "auto fit (1..4 poles): %.2f ms wall, %.2f ms cpu, %d poles, max error %.2e, "
+      "condition %.2e\n",
+      1e3 * seconds, 1e3 * cpu_seconds, fit.poles(), fit.max_error, fit.condition_number);
   return 0;
 }

@@ -1,11 +1,11 @@
-#include <catch2/catch.hpp>
+#include "indicial/rational_fit.h"
+
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
 #include <stdexcept>
 #include <vector>
-
-#include "indicial/rational_fit.h"
 
 namespace {
 
@@ -25,8 +25,8 @@ std::vector<double> frequencies(int n = 101, double k_max = 10.0) {
 }
 
 // SPEC section 4 written out term by term, independently of the library.
-Complex rational(CoefficientForm form, const std::vector<double>& mu,
-                 const std::vector<Complex>& a, Complex k) {
+Complex rational(CoefficientForm form, const std::vector<double>& mu, const std::vector<Complex>& a,
+                 Complex k) {
   const Complex p = kJ * k;
   const int poles = static_cast<int>(mu.size());
   if (form == CoefficientForm::bending) {
@@ -88,7 +88,8 @@ void check_recovers(CoefficientForm form, const std::vector<double>& mu,
   REQUIRE(fit.poles() == options.poles);
   REQUIRE(fit.a.size() == a.size());
   for (std::size_t i = 0; i < mu.size(); ++i) CHECK(fit.mu[i] == Approx(mu[i]).epsilon(1e-7));
-  for (std::size_t j = 0; j < a.size(); ++j) CHECK(std::abs(fit.a[j] - a[j]) < 1e-7 * std::abs(a[j]));
+  for (std::size_t j = 0; j < a.size(); ++j)
+    CHECK(std::abs(fit.a[j] - a[j]) < 1e-7 * std::abs(a[j]));
   CHECK(fit.max_error < 1e-10);
   CHECK(fit.meets_tolerance);
 }
@@ -126,8 +127,9 @@ TEST_CASE("the conjugate fit is the fit of the mirrored phase angle", "[fit]") {
   // Data without the symmetry C(-k) = conj(C(k)): a rational function with complex a plus a
   // non-rational part.
   const std::vector<double> k = frequencies();
-  std::vector<Complex> values = sample(CoefficientForm::pitching, {0.2, 1.5},
-                                       {{-1.0, 0.5}, {0.3, 0.2}, {0.6, -0.4}, {-2.0, 0.3}, {0.2, 0.1}}, k);
+  std::vector<Complex> values =
+      sample(CoefficientForm::pitching, {0.2, 1.5},
+             {{-1.0, 0.5}, {0.3, 0.2}, {0.6, -0.4}, {-2.0, 0.3}, {0.2, 0.1}}, k);
   for (std::size_t n = 0; n < k.size(); ++n) values[n] += 0.05 * std::sin(k[n]) * Complex(1.0, 2.0);
   const RationalFit fit = indicial::fit_rational(CoefficientForm::pitching, k, values, {});
   const RationalFit mirrored = indicial::conjugate(fit);
@@ -137,7 +139,8 @@ TEST_CASE("the conjugate fit is the fit of the mirrored phase angle", "[fit]") {
   }
   // Fitting the mirrored data C'(k) = conj(C(-k)) directly finds the same fit.
   std::vector<Complex> mirrored_values(k.size());
-  for (std::size_t n = 0; n < k.size(); ++n) mirrored_values[n] = std::conj(values[k.size() - 1 - n]);
+  for (std::size_t n = 0; n < k.size(); ++n)
+    mirrored_values[n] = std::conj(values[k.size() - 1 - n]);
   const RationalFit direct =
       indicial::fit_rational(CoefficientForm::pitching, k, mirrored_values, {});
   for (std::size_t i = 0; i < fit.mu.size(); ++i) {
@@ -148,8 +151,8 @@ TEST_CASE("the conjugate fit is the fit of the mirrored phase angle", "[fit]") {
 
 TEST_CASE("auto mode picks the fewest poles that meet the tolerance", "[fit]") {
   const std::vector<double> k = frequencies();
-  const std::vector<Complex> values = sample(CoefficientForm::bending, {0.1, 2.5},
-                                             {{-3.0, 0.1}, {0.6, 0.2}, {0.8, -0.3}, {-0.7, 0.0}}, k);
+  const std::vector<Complex> values = sample(
+      CoefficientForm::bending, {0.1, 2.5}, {{-3.0, 0.1}, {0.6, 0.2}, {0.8, -0.3}, {-0.7, 0.0}}, k);
   RationalFitOptions options;
   options.poles = 0;
   options.tolerance = 1e-6;
@@ -246,9 +249,8 @@ TEST_CASE("the fit evaluates at complex frequency as the Laplace-domain function
   const std::vector<Complex> a = {{-1.0, 0.5}, {0.3, 0.2}, {0.6, -0.4}, {-2.0, 0.3}, {0.2, 0.1}};
   const std::vector<double> k = frequencies();
   RationalFitOptions options;
-  const RationalFit fit =
-      indicial::fit_rational(CoefficientForm::pitching, k, sample(CoefficientForm::pitching, mu, a, k),
-                             options);
+  const RationalFit fit = indicial::fit_rational(
+      CoefficientForm::pitching, k, sample(CoefficientForm::pitching, mu, a, k), options);
   for (Complex kc : {Complex(1.0, -0.3), Complex(-2.0, 0.5), Complex(0.0, -0.1)}) {
     const Complex expected = rational(CoefficientForm::pitching, mu, a, kc);
     CHECK(std::abs(fit(kc) - expected) < 1e-8 * std::abs(expected));

@@ -19,8 +19,8 @@ using Complex = std::complex<double>;
 enum class CoefficientForm { bending, pitching };
 
 struct RationalFitOptions {
-  int poles = 2;               // number of lag terms I, 1..4; 0 asks for the fewest meeting tolerance
-  double tolerance = 1e-3;     // target max error relative to max|C| (used by poles = 0)
+  int poles = 2;            // number of lag terms I, 1..4; 0 asks for the fewest meeting tolerance
+  double tolerance = 1e-3;  // target max error relative to max|C| (used by poles = 0)
   bool real_coefficients = false;  // force real a (IBPA 0 and pi)
   double min_pole_ratio = 1.05;    // neighbouring mu's differ at least by this factor
 
@@ -29,20 +29,20 @@ struct RationalFitOptions {
   int grid_points = 8;        // log-spaced decay rates; every ascending I-subset is a start
   int random_starts = 24;     // further starts, log-uniform pseudo-random decay rates
   std::uint64_t seed = 1972;  // seed of the pseudo-random starts (fits are deterministic)
-  int refined_starts = 4;     // the best (and mutually distinct) starts refined by LM
+  int refined_starts = 6;     // the best (and mutually distinct) starts refined by LM
   int max_iterations = 60;    // Levenberg-Marquardt iterations per refined start
 };
 
 struct RationalFit {
   CoefficientForm form = CoefficientForm::bending;
-  std::vector<double> mu;   // decay rates mu_1..mu_I [U/c], ascending
-  std::vector<Complex> a;   // a0, a_1..a_I, then the jk term (and the (jk)^2 term for pitching)
-  double rms_error = 0.0;   // RMS error over the samples relative to max|C|
-  double max_error = 0.0;   // max error over the samples relative to max|C|
+  std::vector<double> mu;  // decay rates mu_1..mu_I [U/c], ascending
+  std::vector<Complex> a;  // a0, a_1..a_I, then the jk term (and the (jk)^2 term for pitching)
+  double rms_error = 0.0;  // RMS error over the samples relative to max|C|
+  double max_error = 0.0;  // max error over the samples relative to max|C|
   // 2-norm condition number of the least-squares matrix at the optimum, its columns scaled to
   // unit norm (the matrix the solver factorises; the real stacked one for real coefficients).
   double condition_number = 0.0;
-  bool meets_tolerance = true;    // max_error <= tolerance
+  bool meets_tolerance = true;  // max_error <= tolerance
 
   int poles() const { return static_cast<int>(mu.size()); }
   // The rational function at reduced frequency k (complex k allowed: jk is the Laplace variable).
