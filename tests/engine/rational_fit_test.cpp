@@ -87,9 +87,9 @@ void check_recovers(CoefficientForm form, const std::vector<double>& mu,
   const RationalFit fit = indicial::fit_rational(form, k, sample(form, mu, a, k), options);
   REQUIRE(fit.poles() == options.poles);
   REQUIRE(fit.a.size() == a.size());
-  for (std::size_t i = 0; i < mu.size(); ++i) CHECK(fit.mu[i] == Approx(mu[i]).epsilon(1e-7));
+  for (std::size_t i = 0; i < mu.size(); ++i) CHECK(fit.mu[i] == Approx(mu[i]).epsilon(1e-9));
   for (std::size_t j = 0; j < a.size(); ++j)
-    CHECK(std::abs(fit.a[j] - a[j]) < 1e-7 * std::abs(a[j]));
+    CHECK(std::abs(fit.a[j] - a[j]) < 1e-9 * std::abs(a[j]));
   CHECK(fit.max_error < 1e-10);
   CHECK(fit.meets_tolerance);
 }
