@@ -7,6 +7,10 @@ namespace indicial::service {
 
 namespace {
 
+// Deeper documents are refused while parsing: the parser itself is iterative, but copying,
+// comparing, dumping, validating and canonicalising a document recurse once per level.
+constexpr std::size_t kMaxNesting = 128;
+
 // Tracks where the parser is, so that an error inside a value (an overflowing number, invalid
 // UTF-8 in a string) can name the field as a JSON pointer.
 class ParsePosition {
@@ -14,8 +18,8 @@ class ParsePosition {
   bool on_event(nlohmann::json::parse_event_t event, const nlohmann::json& parsed) {
     using Event = nlohmann::json::parse_event_t;
     switch (event) {
-      case Event::object_start: frames_.push_back({false, "", 0}); break;
-      case Event::array_start: frames_.push_back({true, "", 0}); break;
+      case Event::object_start: enter(false); break;
+      case Event::array_start: enter(true); break;
       case Event::key: frames_.back().key = parsed.get<std::string>(); break;
       case Event::object_end:
       case Event::array_end:
@@ -42,6 +46,13 @@ class ParsePosition {
     std::string key;
     int index;
   };
+  void enter(bool array) {
+    if (frames_.size() == kMaxNesting) {
+      throw RequestError(400, "Malformed JSON",
+                         {{"", "nesting deeper than " + std::to_string(kMaxNesting) + " levels"}});
+    }
+    frames_.push_back({array, "", 0});
+  }
   static std::string escape(const std::string& key) {  // RFC 6901: ~ -> ~0, / -> ~1
     std::string escaped;
     for (char c : key) escaped += (c == '~') ? "~0" : (c == '/') ? "~1" : std::string(1, c);

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# Sanitizer builds: the whole project and every test under AddressSanitizer + UBSan (build-asan),
+# then the concurrent parts (store, HTTP server, job runner, metrics) under ThreadSanitizer
+# (build-tsan). Any sanitizer report fails the script. Usage: tools/sanitize.sh [asan|tsan|all]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+phase="${1:-all}"
+jobs="$(nproc)"
+
+# Catch2 tags run under ThreadSanitizer: the code with threads. Tags that no test carries (yet)
+# are skipped, so the list can name parts before they exist.
+tsan_tags=(store http metrics runner jobs app contract cli)
+
+# RelWithDebInfo at -O1: line numbers in reports, tolerable speed, asserts left on.
+configure() {  # configure BUILD_DIR SANITIZERS [cmake args...]
+  local dir="$1" sanitizers="$2"
+  shift 2
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+    -DINDICIAL_SANITIZE="$sanitizers" "$@" >/dev/null
+}
+
+# CPU ticks (user + system) of this shell and of every finished child, grandchildren included.
+cpu_ticks() { awk '{print $14 + $15 + $16 + $17}' "/proc/$$/stat"; }
+report_phase() {  # report_phase NAME START_CPU_TICKS START_WALL_SECONDS
+  printf 'sanitize: %-11s cpu %7.1f s   wall %5d s\n' "$1" \
+    "$(awk -v t=$(( $(cpu_ticks) - $2 )) -v hz="$(getconf CLK_TCK)" 'BEGIN {print t / hz}')" \
+    $(( $(date +%s) - $3 ))
+}
+
+run_asan() {
+  local cpu wall
+  cpu=$(cpu_ticks) wall=$(date +%s)
+  configure build-asan address,undefined
+  cmake --build build-asan -j"$jobs"
+  report_phase "asan build" "$cpu" "$wall"
+  cpu=$(cpu_ticks) wall=$(date +%s)
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-asan --output-on-failure -j"$jobs"
+  report_phase "asan tests" "$cpu" "$wall"
+}
+
+run_tsan() {
+  local cpu wall tags=() tag
+  cpu=$(cpu_ticks) wall=$(date +%s)
+  configure build-tsan thread -DINDICIAL_BUILD_BENCHMARKS=OFF
+  cmake --build build-tsan -j"$jobs" --target indicial_tests
+  report_phase "tsan build" "$cpu" "$wall"
+  cpu=$(cpu_ticks) wall=$(date +%s)
+  local present
+  present="$(build-tsan/tests/indicial_tests --list-tags)"
+  for tag in "${tsan_tags[@]}"; do
+    grep -qF "[$tag]" <<<"$present" && tags+=("[$tag]")
+  done
+  if [ ${#tags[@]} -eq 0 ]; then
+    echo "sanitize: no test carries any of the tags ${tsan_tags[*]}" >&2
+    exit 1
+  fi
+  local expression
+  expression="$(IFS=,; echo "${tags[*]}")"
+  echo "sanitize: ThreadSanitizer on $expression"
+  TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+    build-tsan/tests/indicial_tests "$expression"
+  report_phase "tsan tests" "$cpu" "$wall"
+}
+
+case "$phase" in
+  asan) run_asan ;;
+  tsan) run_tsan ;;
+  all) run_asan; run_tsan ;;
+  *) echo "usage: tools/sanitize.sh [asan|tsan|all]" >&2; exit 2 ;;
+esac
