@@ -11,12 +11,15 @@ jobs="$(nproc)"
 # are skipped, so the list can name parts before they exist.
 tsan_tags=(store http metrics runner jobs app contract cli)
 
-# RelWithDebInfo at -O1: line numbers in reports, tolerable speed, asserts left on.
+# RelWithDebInfo at -O1: line numbers in reports, tolerable speed, asserts left on. GCC 12's
+# -Wmaybe-uninitialized misfires on std::regex's std::function under the sanitizers, so that
+# warning is off here; every other warning is still an error.
 configure() {  # configure BUILD_DIR SANITIZERS [cmake args...]
   local dir="$1" sanitizers="$2"
   shift 2
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-    -DINDICIAL_SANITIZE="$sanitizers" "$@" >/dev/null
+    -DCMAKE_CXX_FLAGS="-Wno-maybe-uninitialized" -DINDICIAL_SANITIZE="$sanitizers" "$@" \
+    >/dev/null
 }
 
 # CPU ticks (user + system) of this shell and of every finished child, grandchildren included.
