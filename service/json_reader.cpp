@@ -11,6 +11,13 @@ namespace {
 // comparing, dumping, validating and canonicalising a document recurse once per level.
 constexpr std::size_t kMaxNesting = 128;
 
+// A key as one token of a JSON pointer (RFC 6901: ~ -> ~0, / -> ~1).
+std::string pointer_token(const std::string& key) {
+  std::string escaped;
+  for (char c : key) escaped += (c == '~') ? "~0" : (c == '/') ? "~1" : std::string(1, c);
+  return escaped;
+}
+
 // Tracks where the parser is, so that an error inside a value (an overflowing number, invalid
 // UTF-8 in a string) can name the field as a JSON pointer.
 class ParsePosition {
@@ -35,7 +42,7 @@ class ParsePosition {
   std::string pointer() const {
     std::string pointer;
     for (const Frame& frame : frames_) {
-      pointer += "/" + (frame.array ? std::to_string(frame.index) : escape(frame.key));
+      pointer += "/" + (frame.array ? std::to_string(frame.index) : pointer_token(frame.key));
     }
     return pointer;
   }
@@ -52,11 +59,6 @@ class ParsePosition {
                          {{"", "nesting deeper than " + std::to_string(kMaxNesting) + " levels"}});
     }
     frames_.push_back({array, "", 0});
-  }
-  static std::string escape(const std::string& key) {  // RFC 6901: ~ -> ~0, / -> ~1
-    std::string escaped;
-    for (char c : key) escaped += (c == '~') ? "~0" : (c == '/') ? "~1" : std::string(1, c);
-    return escaped;
   }
   std::vector<Frame> frames_;
 };
@@ -98,7 +100,7 @@ ObjectReader::ObjectReader(const nlohmann::json& value, std::string pointer,
   for (const auto& [key, unused] : value_.items()) {
     bool known = false;
     for (const char* name : allowed) known = known || key == name;
-    require(known, pointer_ + "/" + key, "is not a known field");
+    require(known, pointer_ + "/" + pointer_token(key), "is not a known field");
   }
 }
 
