@@ -51,7 +51,7 @@ run_tsan() {
   report_phase "tsan build" "$cpu" "$wall"
   cpu=$(cpu_ticks) wall=$(date +%s)
   local present
-  present="$(build-tsan/tests/indicial_tests --list-tags)"
+  present="$(build-tsan/tests/indicial_tests --list-tags || true)"  # exits with the tag count
   for tag in "${tsan_tags[@]}"; do
     grep -qF "[$tag]" <<<"$present" && tags+=("[$tag]")
   done
@@ -62,7 +62,11 @@ run_tsan() {
   local expression
   expression="$(IFS=,; echo "${tags[*]}")"
   echo "sanitize: ThreadSanitizer on $expression"
-  TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+  # Catch2 v2 assertions are not thread-safe: a test that asserts from a helper thread races on
+  # Catch's own counters. Those reports are about the test harness, not indicial's code.
+  printf '%s\n' race:Catch::RunContext::assertionPassed race:Catch::RunContext::resetAssertionInfo \
+    race:Catch::RunContext::handleExpr >build-tsan/catch2.supp
+  TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions="$PWD/build-tsan/catch2.supp" \
     build-tsan/tests/indicial_tests "$expression"
   report_phase "tsan tests" "$cpu" "$wall"
 }
