@@ -20,8 +20,8 @@ inline void check(bool property, const std::string& what) {
 inline bool is_json_pointer(const std::string& pointer) {
   if (!pointer.empty() && pointer.front() != '/') return false;
   for (std::size_t i = 0; i < pointer.size(); ++i) {
-    if (pointer[i] == '~' && (i + 1 == pointer.size() || (pointer[i + 1] != '0' &&
-                                                          pointer[i + 1] != '1'))) {
+    if (pointer[i] == '~' &&
+        (i + 1 == pointer.size() || (pointer[i + 1] != '0' && pointer[i + 1] != '1'))) {
       return false;
     }
   }
