@@ -23,3 +23,8 @@ endif()
 # Regenerates the tables of docs/validation.md.
 add_executable(validation_tables tools/validation_tables.cpp)
 target_link_libraries(validation_tables PRIVATE indicial_engine)
+
+# Regenerates docs/figures/*.svg and the tables of docs/results.md.
+add_executable(docs_figures tools/docs_figures.cpp)
+target_link_libraries(docs_figures PRIVATE indicial_service)
+target_compile_definitions(docs_figures PRIVATE INDICIAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "run_binary.h"
 
@@ -77,4 +78,43 @@ TEST_CASE("bad coefficient requests name the field, exit 2 and print nothing", "
 TEST_CASE("unknown commands and options are usage errors", "[cli]") {
   CHECK(run_indicial("no-such-command", "").exit_code == 2);
   CHECK(run_indicial("coefficients --bogus", "{}").exit_code == 2);
+}
+
+TEST_CASE("indicial fit --db computes once, then answers from the cache", "[cli]") {
+  const std::string db = "/tmp/indicial_cli_fit_" + std::to_string(::getpid()) + ".db";
+  const std::string request =
+      R"({"cascade": {"stagger_deg": 30, "pitch_chord_ratio": 1, "elastic_axis": 0.5},
+          "blades": 4, "fit": {"poles": 2}})";
+  // The same request spelled differently: field order, whitespace, 1 vs 1.0.
+  const std::string respelled =
+      R"({"fit":{"poles":2.0},"blades":4,"cascade":{"elastic_axis":0.50,"pitch_chord_ratio":1.0,"stagger_deg":30.0}})";
+  const auto first = run_indicial("fit --db " + db, request);
+  const auto second = run_indicial("fit --db " + db, respelled);
+  for (const char* suffix : {"", "-wal", "-shm"}) std::remove((db + suffix).c_str());
+  REQUIRE(first.exit_code == 0);
+  REQUIRE(second.exit_code == 0);
+  const auto miss = nlohmann::json::parse(first.out);
+  const auto hit = nlohmann::json::parse(second.out);
+  CHECK(miss["cache"] == "miss");
+  CHECK(hit["cache"] == "hit");
+  CHECK(miss["id"] == hit["id"]);
+  CHECK(miss["ibpas"] == hit["ibpas"]);
+  REQUIRE(miss["ibpas"].size() == 4);
+  for (const auto& ibpa : miss["ibpas"]) {
+    for (const char* name : {"C_Lh", "C_La", "C_Mh", "C_Ma"}) CHECK(ibpa[name]["max_error"] < 0.01);
+  }
+}
+
+TEST_CASE("indicial march, stability and forces answer the shipped examples", "[cli]") {
+  const std::string examples = std::string(INDICIAL_SOURCE_DIR) + "/clients/examples/";
+  const auto march = run_indicial("march --input " + examples + "damping_bending_ibpa180.json", "");
+  REQUIRE(march.exit_code == 0);
+  const auto result = nlohmann::json::parse(march.out);
+  CHECK(result["blades"].size() == 4);
+  CHECK(result["timing"]["steps"] == 500);
+  CHECK(run_indicial("stability --input " + examples + "stability_reference.json", "").exit_code == 0);
+  CHECK(run_indicial("forces --input " + examples + "forces_harmonic.json", "").exit_code == 0);
+  const auto bad = run_indicial("march", R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": 1}})");
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("/blades") != std::string::npos);
 }
