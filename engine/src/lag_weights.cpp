@@ -6,18 +6,26 @@ namespace indicial::detail {
 
 // With x = mu tau: start + end = tau phi1(x), end = tau phi2(x),
 // phi1 = (1 - exp(-x)) / x, phi2 = (x - 1 + exp(-x)) / x^2 (Taylor series for small x).
-ExponentialWeights exponential_weights(double decay_rate, double tau) {
-  const double x = decay_rate * tau;
-  double phi1, phi2;
-  if (x < 1e-2) {
-    phi1 = 1.0 - x / 2.0 + x * x / 6.0 - x * x * x / 24.0 + x * x * x * x / 120.0;
-    phi2 = 0.5 - x / 6.0 + x * x / 24.0 - x * x * x / 120.0 + x * x * x * x / 720.0;
-  } else {
-    const double em1 = std::expm1(-x);
-    phi1 = -em1 / x;
-    phi2 = (x + em1) / (x * x);
+ExponentialWeightArrays exponential_weights(const Eigen::ArrayXd& decay_rate, double tau) {
+  const Eigen::Index size = decay_rate.size();
+  ExponentialWeightArrays weights{Eigen::ArrayXd(size), Eigen::ArrayXd(size),
+                                  Eigen::ArrayXd(size)};
+  for (Eigen::Index i = 0; i < size; ++i) {
+    const double x = decay_rate[i] * tau;
+    double phi1, phi2;
+    if (x < 1e-2) {
+      phi1 = 1.0 - x / 2.0 + x * x / 6.0 - x * x * x / 24.0 + x * x * x * x / 120.0;
+      phi2 = 0.5 - x / 6.0 + x * x / 24.0 - x * x * x / 120.0 + x * x * x * x / 720.0;
+    } else {
+      const double em1 = std::expm1(-x);
+      phi1 = -em1 / x;
+      phi2 = (x + em1) / (x * x);
+    }
+    weights.decay[i] = std::exp(-x);
+    weights.start[i] = tau * (phi1 - phi2);
+    weights.end[i] = tau * phi2;
   }
-  return {std::exp(-x), tau * (phi1 - phi2), tau * phi2};
+  return weights;
 }
 
 }  // namespace indicial::detail

@@ -1,17 +1,17 @@
-// Exact integration of one exponential lag term over an interval of length tau with the input
+// Exact integration of exponential lag terms over an interval of length tau with the input
 // linear between its end values u0 and u1 (SPEC section 6, direct convolution):
 //   int_0^tau exp(-mu (tau - sigma)) u(sigma) dsigma = start * u0 + end * u1,
-// and decay = exp(-mu tau) carries what came before the interval.
+// and decay = exp(-mu tau) carries what came before the interval. Element-wise over mu.
 #pragma once
+
+#include <Eigen/Dense>
 
 namespace indicial::detail {
 
-struct ExponentialWeights {
-  double decay = 1.0;
-  double start = 0.0;
-  double end = 0.0;
+struct ExponentialWeightArrays {
+  Eigen::ArrayXd decay, start, end;
 };
 
-ExponentialWeights exponential_weights(double decay_rate, double tau);
+ExponentialWeightArrays exponential_weights(const Eigen::ArrayXd& decay_rate, double tau);
 
 }  // namespace indicial::detail

@@ -15,9 +15,16 @@
 namespace indicial {
 namespace {
 
+using Eigen::ArrayXcd;
+using Eigen::ArrayXd;
 using Eigen::VectorXcd;
 
 constexpr int kMaxMassIterations = 200;
+
+// a * b without the NaN recovery of std::complex's operator* (keeps the loops vectorisable).
+inline Complex multiply(Complex a, Complex b) {
+  return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
 constexpr double kMassTolerance = 1e-15;  // relative change of the accelerations
 
 std::vector<double> blade_values(const std::vector<double>& values, int blades, double scale,
@@ -49,8 +56,54 @@ void validate(const MarchSettings& settings) {
   }
 }
 
+// The lag states of one kind (force, dof): `poles` columns of nl IBPAs each, stored column
+// after column from `first` in the flat lag arrays, so that every operation runs over all
+// phase angles and poles of a kind at once. IBPAs with fewer poles carry zero gain.
+struct LagKind {
+  int force = 0;  // 0 lift, 1 moment
+  int dof = 0;    // 0 bending (input h'), 1 pitching (input alpha)
+  int first = 0;
+  int poles = 0;
+};
+
+struct LagLayout {
+  std::vector<LagKind> kinds;
+  ArrayXd decay_rate;
+  ArrayXcd gain;
+};
+
+LagLayout lag_layout(const AeroStateSpace& aero) {
+  const int nl = aero.ibpa_count;
+  LagLayout layout;
+  std::vector<double> decay;
+  std::vector<Complex> gain;
+  for (int force = 0; force < 2; ++force) {
+    for (int dof = 0; dof < 2; ++dof) {
+      std::vector<std::vector<const LagChannel*>> per_ibpa(nl);
+      int poles = 0;
+      for (const LagChannel& channel : aero.channels) {
+        if (channel.force != force || channel.dof != dof) continue;
+        per_ibpa[channel.ibpa].push_back(&channel);
+        poles = std::max(poles, static_cast<int>(per_ibpa[channel.ibpa].size()));
+      }
+      if (poles == 0) continue;
+      layout.kinds.push_back({force, dof, static_cast<int>(decay.size()), poles});
+      for (int p = 0; p < poles; ++p) {
+        for (int l = 0; l < nl; ++l) {
+          const bool present = p < static_cast<int>(per_ibpa[l].size());
+          decay.push_back(present ? per_ibpa[l][p]->decay_rate : 1.0);
+          gain.push_back(present ? per_ibpa[l][p]->gain : Complex(0.0));
+        }
+      }
+    }
+  }
+  layout.decay_rate = Eigen::Map<const ArrayXd>(decay.data(), decay.size());
+  layout.gain = Eigen::Map<const ArrayXcd>(gain.data(), gain.size());
+  return layout;
+}
+
 // RK4 march of the rotor in IBPA coordinates. State z (complex, half spectrum l = 0..nl-1):
-// [H_l, A_l, H_l', A_l', y_c] with y_c the lag states (recursive convolution only).
+// [H_l, A_l, H_l', A_l', then one segment per lag block] (lag segments: recursive only).
 class RotorMarcher {
  public:
   RotorMarcher(const std::vector<BladeProperties>& blades, const FlowConditions& flow,
@@ -63,11 +116,25 @@ class RotorMarcher {
   enum class Stage { start, half, end };  // where in the step the stage sits (direct weights)
 
   bool direct() const { return settings_.convolution == MarchSettings::Convolution::direct; }
+  auto segment(VectorXcd& z, int i) { return z.segment(i * nl_, nl_).array(); }
+  auto segment(const VectorXcd& z, int i) const { return z.segment(i * nl_, nl_).array(); }
+  // The lag values of one kind as an nl x poles array, inside a flat lag array.
+  auto kind_of(Complex* lag, const LagKind& kind) const {
+    return Eigen::Map<Eigen::ArrayXXcd>(lag + kind.first, nl_, kind.poles);
+  }
+  auto kind_of(const Complex* lag, const LagKind& kind) const {
+    return Eigen::Map<const Eigen::ArrayXXcd>(lag + kind.first, nl_, kind.poles);
+  }
+  auto kind_of(const ArrayXd& values, const LagKind& kind) const {
+    return Eigen::Map<const Eigen::ArrayXXd>(values.data() + kind.first, nl_, kind.poles);
+  }
+  void add_lag_forces(const Complex* lag);
+  void lag_derivative(const Complex* z, Complex* rate) const;
+  auto force(int f) { return forces_.segment(f * nl_, nl_); }
   void sum_history(int step);
   void derivative(double s, const VectorXcd& z, Stage stage, VectorXcd& dz, bool record);
-  void lag_values(const VectorXcd& z, Stage stage);
-  void external_forcing(double s);
   void solve_accelerations(const VectorXcd& z, VectorXcd& dz);
+  void apply_mistuning();
   void record(double s, const VectorXcd& z, const VectorXcd& dz);
   void store_inputs(int step, const VectorXcd& z);
   int check_interval() const;
@@ -76,21 +143,23 @@ class RotorMarcher {
   FlowConditions flow_;
   int blades_;
   int nl_;  // phase angles kept
-  int nc_;  // lag channels
   double ds_;
-  AeroStateSpace aero_;
+  int step_ = 0;
   detail::RotorStructure structure_;
   detail::BladeTransform transform_;
-  std::vector<Eigen::Matrix2cd> inverse_mass_;  // (M_mean - A_l)^-1
-  std::vector<int> channel_input_;  // index into the per-IBPA inputs [H_l', A_l] = 2 l + dof
+  LagLayout lags_;
+  int lag_count_ = 0;  // nl x total poles
 
-  // Direct convolution: stored inputs [input][step], exponential weights per channel.
-  int history_length_ = 0;
-  std::vector<Complex> input_history_;
-  std::vector<double> decay_step_, decay_half_;
-  std::vector<double> weight0_half_, weight1_half_, weight0_step_, weight1_step_;
-  std::vector<Complex> history_sum_;
-  std::vector<Complex> initial_pitch_;  // A_l(0), the steady state before the start
+  // Per-IBPA gains (arrays over l): velocity_[force][dof], position on alpha, added mass, and
+  // the inverse of the tuned mass matrix M_mean - A_l.
+  ArrayXcd position_[2], velocity_[2][2], added_mass_[2][2], inverse_mass_[2][2];
+
+  // Direct convolution: inputs [dof] (nl x (steps + 1)), history sums, exponential weights over
+  // half a step and a full step (flat lag arrays).
+  std::vector<Eigen::MatrixXcd> input_history_;
+  ArrayXcd history_sum_;
+  detail::ExponentialWeightArrays half_, full_;
+  ArrayXcd initial_pitch_;  // A_l(0), the steady state before the start
 
   // Engine-order forcing in IBPA coordinates.
   int forcing_ibpa_ = -1;
@@ -99,8 +168,9 @@ class RotorMarcher {
   Complex forcing_amplitude_[2];
 
   VectorXcd z_, k1_, k2_, k3_, k4_, stage_state_;
-  std::vector<Complex> lag_, force_lift_, force_moment_, external_lift_, external_moment_;
-  std::vector<Complex> correction_h_, correction_a_, wave_force_;
+  ArrayXcd lag_, forces_, residual_[2], correction_[2], wave_force_;  // forces_: [lift, moment]
+  std::vector<int> lag_input_;  // per lag state: its input's index in the state z (H' or A)
+  std::vector<int> lag_force_;  // per lag state: the force it adds to, index in forces_
   std::vector<double> blade_h_, blade_a_, blade_acc_h_, blade_acc_a_, blade_new_h_,
       blade_new_a_, blade_c_h_, blade_c_a_;
   long mass_iterations_ = 0;
@@ -119,32 +189,43 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
       blades_(model.blades()),
       nl_(blades_ / 2 + 1),
       ds_(settings.end_time / settings.steps * flow.velocity / flow.chord),
-      aero_(realise(model, settings.coupling, blades_ / 2 + 1)),
       structure_(blades, flow),
       transform_(blades_) {
-  nc_ = static_cast<int>(aero_.channels.size());
   if (static_cast<int>(blades.size()) != blades_) {
     throw std::invalid_argument("the rotor has " + std::to_string(blades.size()) +
                                 " blades but the aerodynamic model " + std::to_string(blades_) +
                                 " phase angles");
   }
+  const AeroStateSpace aero = realise(model, settings.coupling, nl_);
+  lags_ = lag_layout(aero);
+  lag_count_ = static_cast<int>(lags_.gain.size());
+  for (int f = 0; f < 2; ++f) {
+    position_[f].resize(nl_);
+    for (int d = 0; d < 2; ++d) {
+      velocity_[f][d].resize(nl_);
+      added_mass_[f][d].resize(nl_);
+      inverse_mass_[f][d].resize(nl_);
+    }
+  }
+  double inverse_norm = 0.0;
   for (int l = 0; l < nl_; ++l) {
-    inverse_mass_.push_back((structure_.mean.mass.cast<Complex>() - aero_.added_mass[l]).inverse());
-  }
-  if (structure_.mass_mistuned) {
-    double inverse_norm = 0.0;
-    for (const auto& inverse : inverse_mass_) {
-      inverse_norm = std::max(inverse_norm, inverse.operatorNorm());
-    }
-    const double contraction = inverse_norm * structure_.largest_mass_deviation;
-    if (contraction >= 1.0) {
-      throw std::invalid_argument(
-          "the blades' mass matrices differ too much from their mean for the mass iteration "
-          "(contraction bound " + std::to_string(contraction) + " >= 1)");
+    const Eigen::Matrix2cd inverse =
+        (structure_.mean.mass.cast<Complex>() - aero.added_mass[l]).inverse();
+    inverse_norm = std::max(inverse_norm, inverse.operatorNorm());
+    for (int f = 0; f < 2; ++f) {
+      position_[f][l] = aero.position_gain[l](f, 1);
+      for (int d = 0; d < 2; ++d) {
+        velocity_[f][d][l] = aero.velocity_gain[l](f, d);
+        added_mass_[f][d][l] = aero.added_mass[l](f, d);
+        inverse_mass_[f][d][l] = inverse(f, d);
+      }
     }
   }
-  for (const LagChannel& channel : aero_.channels) {
-    channel_input_.push_back(2 * channel.ibpa + channel.dof);
+  const double contraction = inverse_norm * structure_.largest_mass_deviation;
+  if (contraction >= 1.0) {
+    throw std::invalid_argument(
+        "the blades' mass matrices differ too much from their mean for the mass iteration "
+        "(contraction bound " + std::to_string(contraction) + " >= 1)");
   }
 
   // Initial state: displacements and impulsive velocities, lag states at the steady flow.
@@ -153,46 +234,45 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
   const auto alpha = blade_values(initial.alpha, blades_, 1.0, "alpha");
   const auto h_dot = blade_values(initial.h_dot, blades_, 1.0 / u, "h_dot");
   const auto alpha_dot = blade_values(initial.alpha_dot, blades_, c / u, "alpha_dot");
-  const int size = 4 * nl_ + nc_;
-  z_ = VectorXcd::Zero(size);
+  z_ = VectorXcd::Zero(4 * nl_ + (direct() ? 0 : lag_count_));
   transform_.forward(h.data(), z_.data());
   transform_.forward(alpha.data(), z_.data() + nl_);
   transform_.forward(h_dot.data(), z_.data() + 2 * nl_);
   transform_.forward(alpha_dot.data(), z_.data() + 3 * nl_);
-  initial_pitch_.assign(z_.data() + nl_, z_.data() + 2 * nl_);
-  for (int i = 0; i < nc_; ++i) {
-    const LagChannel& channel = aero_.channels[i];
-    if (channel.dof == 1) z_[4 * nl_ + i] = initial_pitch_[channel.ibpa] / channel.decay_rate;
+  initial_pitch_ = segment(z_, 1);
+  if (!direct()) {
+    for (const LagKind& kind : lags_.kinds) {
+      if (kind.dof == 1) {
+        kind_of(z_.data() + 4 * nl_, kind) =
+            initial_pitch_.replicate(1, kind.poles) / kind_of(lags_.decay_rate, kind);
+      }
+    }
   }
-  k1_ = k2_ = k3_ = k4_ = stage_state_ = VectorXcd::Zero(size);
+  k1_ = k2_ = k3_ = k4_ = stage_state_ = VectorXcd::Zero(z_.size());
 
-  lag_.assign(nc_, 0.0);
-  force_lift_.assign(nl_, 0.0);
-  force_moment_.assign(nl_, 0.0);
-  external_lift_.assign(nl_, 0.0);
-  external_moment_.assign(nl_, 0.0);
-  correction_h_.assign(nl_, 0.0);
-  correction_a_.assign(nl_, 0.0);
-  wave_force_.assign(nl_, 0.0);
+  lag_ = ArrayXcd::Zero(lag_count_);
+  wave_force_ = ArrayXcd::Zero(nl_);
+  forces_ = ArrayXcd::Zero(2 * nl_);
+  for (int f = 0; f < 2; ++f) residual_[f] = correction_[f] = ArrayXcd::Zero(nl_);
+  lag_input_.resize(lag_count_);
+  lag_force_.resize(lag_count_);
+  for (const LagKind& kind : lags_.kinds) {
+    for (int i = kind.first; i < kind.first + kind.poles * nl_; ++i) {
+      const int l = (i - kind.first) % nl_;
+      lag_input_[i] = (kind.dof == 0 ? 2 : 1) * nl_ + l;
+      lag_force_[i] = kind.force * nl_ + l;
+    }
+  }
   for (auto* v : {&blade_h_, &blade_a_, &blade_acc_h_, &blade_acc_a_, &blade_new_h_,
                   &blade_new_a_, &blade_c_h_, &blade_c_a_}) {
     v->assign(blades_, 0.0);
   }
 
   if (direct()) {
-    history_length_ = settings.steps + 1;
-    input_history_.assign(static_cast<std::size_t>(2 * nl_) * history_length_, 0.0);
-    history_sum_.assign(nc_, 0.0);
-    for (const LagChannel& channel : aero_.channels) {
-      const auto half = detail::exponential_weights(channel.decay_rate, 0.5 * ds_);
-      const auto full = detail::exponential_weights(channel.decay_rate, ds_);
-      decay_half_.push_back(half.decay);
-      weight0_half_.push_back(half.start);
-      weight1_half_.push_back(half.end);
-      decay_step_.push_back(full.decay);
-      weight0_step_.push_back(full.start);
-      weight1_step_.push_back(full.end);
-    }
+    input_history_.assign(2, Eigen::MatrixXcd::Zero(nl_, settings.steps + 1));
+    history_sum_ = ArrayXcd::Zero(lag_count_);
+    half_ = detail::exponential_weights(lags_.decay_rate, 0.5 * ds_);
+    full_ = detail::exponential_weights(lags_.decay_rate, ds_);
     store_inputs(0, z_);
   }
 
@@ -221,146 +301,141 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
 }
 
 void RotorMarcher::store_inputs(int step, const VectorXcd& z) {
-  for (int l = 0; l < nl_; ++l) {
-    input_history_[static_cast<std::size_t>(2 * l) * history_length_ + step] = z[2 * nl_ + l];
-    input_history_[static_cast<std::size_t>(2 * l + 1) * history_length_ + step] = z[nl_ + l];
-  }
+  input_history_[0].col(step) = z.segment(2 * nl_, nl_);  // H'
+  input_history_[1].col(step) = z.segment(nl_, nl_);      // A
 }
 
-// y_c(s_n) = int exp(-mu (s_n - sigma)) u(sigma) dsigma over the history window, u linear
-// between samples, plus the steady state before s = 0 (pitching inputs only).
+// y(s_n) = int exp(-mu (s_n - sigma)) u(sigma) dsigma over the history window, u linear between
+// samples, plus the steady state before s = 0 (pitching inputs only).
 void RotorMarcher::sum_history(int step) {
-  const int window = settings_.history_steps ? *settings_.history_steps : step;
+  const bool bounded = settings_.history_steps.has_value();
+  const int window = bounded ? *settings_.history_steps : step;
   const int first = std::max(0, step - window);
-  for (int i = 0; i < nc_; ++i) {
-    const Complex* u = &input_history_[static_cast<std::size_t>(channel_input_[i]) *
-                                       history_length_];
-    const double decay = decay_step_[i], w0 = weight0_step_[i], w1 = weight1_step_[i];
-    Complex sum = 0.0;
-    for (int k = first; k < step; ++k) sum = sum * decay + (w0 * u[k] + w1 * u[k + 1]);
-    const LagChannel& channel = aero_.channels[i];
-    const bool bounded = settings_.history_steps.has_value();
-    if (channel.dof == 1 && (!bounded || step < window)) {
-      const double mu = channel.decay_rate;
-      const double outside = bounded ? std::exp(-mu * window * ds_) : 0.0;
-      sum += initial_pitch_[channel.ibpa] / mu * (std::exp(-mu * step * ds_) - outside);
+  for (const LagKind& kind : lags_.kinds) {
+    const Eigen::MatrixXcd& u = input_history_[kind.dof];
+    auto sum = kind_of(history_sum_.data(), kind);
+    const auto decay = kind_of(full_.decay, kind);
+    const auto start = kind_of(full_.start, kind);
+    const auto end = kind_of(full_.end, kind);
+    sum.setZero();
+    for (int k = first; k < step; ++k) {
+      sum = sum * decay + start * u.col(k).array().replicate(1, kind.poles) +
+            end * u.col(k + 1).array().replicate(1, kind.poles);
     }
-    history_sum_[i] = sum;
+    if (kind.dof == 1 && (!bounded || step < window)) {
+      const auto mu = kind_of(lags_.decay_rate, kind);
+      const Eigen::ArrayXXd outside =
+          bounded ? Eigen::ArrayXXd((-mu * (window * ds_)).exp())
+                  : Eigen::ArrayXXd::Zero(nl_, kind.poles);
+      sum += initial_pitch_.replicate(1, kind.poles) / mu * ((-mu * (step * ds_)).exp() - outside);
+    }
   }
 }
 
-void RotorMarcher::lag_values(const VectorXcd& z, Stage stage) {
-  if (!direct()) {
-    for (int i = 0; i < nc_; ++i) lag_[i] = z[4 * nl_ + i];
-    return;
-  }
-  if (stage == Stage::start) {
-    for (int i = 0; i < nc_; ++i) lag_[i] = history_sum_[i];
-    return;
-  }
-  const bool half = stage == Stage::half;
-  const auto& decay = half ? decay_half_ : decay_step_;
-  const auto& w0 = half ? weight0_half_ : weight0_step_;
-  const auto& w1 = half ? weight1_half_ : weight1_step_;
-  const int step = static_cast<int>(result_.steps);
-  for (int i = 0; i < nc_; ++i) {
-    const LagChannel& channel = aero_.channels[i];
-    const Complex now = channel.dof == 0 ? z[2 * nl_ + channel.ibpa] : z[nl_ + channel.ibpa];
-    const Complex start = input_history_[static_cast<std::size_t>(channel_input_[i]) *
-                                             history_length_ + step];
-    lag_[i] = decay[i] * history_sum_[i] + w0[i] * start + w1[i] * now;
-  }
+// Adds sum_i gain_i y_i to the lift and moment of every IBPA. One flat loop: with a few phase
+// angles the set-up cost of short loops or array expressions would dominate.
+void RotorMarcher::add_lag_forces(const Complex* lag) {
+  const Complex* gain = lags_.gain.data();
+  Complex* forces = forces_.data();
+  for (int i = 0; i < lag_count_; ++i) forces[lag_force_[i]] += multiply(gain[i], lag[i]);
 }
 
-void RotorMarcher::external_forcing(double s) {
-  if (forcing_ibpa_ < 0) return;
-  const double phase = forcing_frequency_ * s;
-  const Complex wave = forcing_sign_ == 0 ? Complex(std::cos(phase), 0.0)
-                                          : std::polar(1.0, forcing_sign_ * phase);
-  external_lift_[forcing_ibpa_] = forcing_amplitude_[0] * wave;
-  external_moment_[forcing_ibpa_] = forcing_amplitude_[1] * wave;
+// y' = -mu y + input, the input h' (bending) or alpha (pitching) of the same IBPA.
+void RotorMarcher::lag_derivative(const Complex* z, Complex* rate) const {
+  const double* decay = lags_.decay_rate.data();
+  const Complex* lag = z + 4 * nl_;
+  for (int i = 0; i < lag_count_; ++i) rate[i] = z[lag_input_[i]] - decay[i] * lag[i];
 }
 
 void RotorMarcher::derivative(double s, const VectorXcd& z, Stage stage, VectorXcd& dz,
                               bool record_sample) {
-  lag_values(z, stage);
-  const Complex* h = z.data();
-  const Complex* a = h + nl_;
-  const Complex* hv = a + nl_;
-  const Complex* av = hv + nl_;
+  const auto h_velocity = segment(z, 2);
+  const auto a = segment(z, 1);
+  const auto a_velocity = segment(z, 3);
   // Quasi-steady and lag forces per IBPA (added mass excluded).
-  for (int l = 0; l < nl_; ++l) {
-    const auto& p = aero_.position_gain[l];
-    const auto& v = aero_.velocity_gain[l];
-    force_lift_[l] = p(0, 1) * a[l] + v(0, 0) * hv[l] + v(0, 1) * av[l];
-    force_moment_[l] = p(1, 1) * a[l] + v(1, 0) * hv[l] + v(1, 1) * av[l];
+  for (int f = 0; f < 2; ++f) {
+    force(f) = position_[f] * a + velocity_[f][0] * h_velocity + velocity_[f][1] * a_velocity;
   }
-  for (int i = 0; i < nc_; ++i) {
-    const LagChannel& channel = aero_.channels[i];
-    auto& force = channel.force == 0 ? force_lift_ : force_moment_;
-    force[channel.ibpa] += channel.gain * lag_[i];
-  }
-  external_forcing(s);
-  solve_accelerations(z, dz);
-  dz.segment(0, 2 * nl_) = z.segment(2 * nl_, 2 * nl_);
   if (!direct()) {
-    for (int i = 0; i < nc_; ++i) {
-      const LagChannel& channel = aero_.channels[i];
-      const Complex input = channel.dof == 0 ? hv[channel.ibpa] : a[channel.ibpa];
-      dz[4 * nl_ + i] = -channel.decay_rate * z[4 * nl_ + i] + input;
+    add_lag_forces(z.data() + 4 * nl_);
+    lag_derivative(z.data(), dz.data() + 4 * nl_);
+  } else if (stage == Stage::start) {
+    add_lag_forces(history_sum_.data());
+  } else {
+    const auto& w = stage == Stage::half ? half_ : full_;
+    for (const LagKind& kind : lags_.kinds) {
+      const auto input = kind.dof == 0 ? h_velocity : a;
+      kind_of(lag_.data(), kind) =
+          kind_of(w.decay, kind) * kind_of(history_sum_.data(), kind) +
+          kind_of(w.start, kind) *
+              input_history_[kind.dof].col(step_).array().replicate(1, kind.poles) +
+          kind_of(w.end, kind) * input.replicate(1, kind.poles);
     }
+    add_lag_forces(lag_.data());
   }
+  for (int f = 0; f < 2; ++f) residual_[f] = force(f);
+  if (forcing_ibpa_ >= 0) {
+    const double phase = forcing_frequency_ * s;
+    const Complex wave = forcing_sign_ == 0 ? Complex(std::cos(phase), 0.0)
+                                            : std::polar(1.0, forcing_sign_ * phase);
+    for (int f = 0; f < 2; ++f) residual_[f][forcing_ibpa_] += forcing_amplitude_[f] * wave;
+  }
+  residual_[0] -= structure_.mean.stiffness(0, 0) * segment(z, 0);
+  residual_[1] -= structure_.mean.stiffness(1, 1) * a;
+  dz.head(2 * nl_) = z.segment(2 * nl_, 2 * nl_);
+  solve_accelerations(z, dz);
   if (record_sample) record(s, z, dz);
 }
 
-// (M_mean - A_l) X_l'' = F_l + E_l - K_mean X_l - FFT_l(dK x + dM x''), the last term iterated
-// to round-off from the previous accelerations when the masses are mistuned.
-void RotorMarcher::solve_accelerations(const VectorXcd& z, VectorXcd& dz) {
-  const Complex* h = z.data();
-  const Complex* a = h + nl_;
-  Complex* acc_h = dz.data() + 2 * nl_;
-  Complex* acc_a = acc_h + nl_;
-  const Eigen::Matrix2d& k = structure_.mean.stiffness;
-  if (structure_.mistuned()) {
-    transform_.inverse(h, blade_h_.data());
-    transform_.inverse(a, blade_a_.data());
+// FFT_l(dK x + dM x'') from the blade displacements and the accelerations in blade_acc_*.
+void RotorMarcher::apply_mistuning() {
+  for (int n = 0; n < blades_; ++n) {
+    const auto& dk = structure_.stiffness_deviation[n];
+    const auto& dm = structure_.mass_deviation[n];
+    blade_c_h_[n] =
+        dk(0, 0) * blade_h_[n] + dm(0, 0) * blade_acc_h_[n] + dm(0, 1) * blade_acc_a_[n];
+    blade_c_a_[n] =
+        dk(1, 1) * blade_a_[n] + dm(1, 0) * blade_acc_h_[n] + dm(1, 1) * blade_acc_a_[n];
   }
-  auto solve = [&]() {
-    for (int l = 0; l < nl_; ++l) {
-      const Complex rl = force_lift_[l] + external_lift_[l] - k(0, 0) * h[l] - correction_h_[l];
-      const Complex rm = force_moment_[l] + external_moment_[l] - k(1, 1) * a[l] -
-                         correction_a_[l];
-      const auto& inverse = inverse_mass_[l];
-      acc_h[l] = inverse(0, 0) * rl + inverse(0, 1) * rm;
-      acc_a[l] = inverse(1, 0) * rl + inverse(1, 1) * rm;
+  transform_.forward(blade_c_h_.data(), correction_[0].data());
+  transform_.forward(blade_c_a_.data(), correction_[1].data());
+}
+
+// (M_mean - A_l) X_l'' = residual_l - FFT_l(dK x + dM x''), the mistuning term iterated to
+// round-off from the previous accelerations when the masses are mistuned.
+void RotorMarcher::solve_accelerations(const VectorXcd& z, VectorXcd& dz) {
+  auto acc_h = segment(dz, 2);
+  auto acc_a = segment(dz, 3);
+  auto solve = [&](bool corrected) {
+    if (corrected) {
+      acc_h = inverse_mass_[0][0] * (residual_[0] - correction_[0]) +
+              inverse_mass_[0][1] * (residual_[1] - correction_[1]);
+      acc_a = inverse_mass_[1][0] * (residual_[0] - correction_[0]) +
+              inverse_mass_[1][1] * (residual_[1] - correction_[1]);
+    } else {
+      acc_h = inverse_mass_[0][0] * residual_[0] + inverse_mass_[0][1] * residual_[1];
+      acc_a = inverse_mass_[1][0] * residual_[0] + inverse_mass_[1][1] * residual_[1];
     }
   };
-  auto correct = [&](const std::vector<double>& acc_blade_h,
-                     const std::vector<double>& acc_blade_a) {
-    for (int n = 0; n < blades_; ++n) {
-      const auto& dk = structure_.stiffness_deviation[n];
-      const auto& dm = structure_.mass_deviation[n];
-      blade_c_h_[n] = dk(0, 0) * blade_h_[n] + dm(0, 0) * acc_blade_h[n] +
-                      dm(0, 1) * acc_blade_a[n];
-      blade_c_a_[n] = dk(1, 1) * blade_a_[n] + dm(1, 0) * acc_blade_h[n] +
-                      dm(1, 1) * acc_blade_a[n];
-    }
-    transform_.forward(blade_c_h_.data(), correction_h_.data());
-    transform_.forward(blade_c_a_.data(), correction_a_.data());
-  };
+  if (!structure_.mistuned()) {
+    solve(false);
+    return;
+  }
+  transform_.inverse(z.data(), blade_h_.data());
+  transform_.inverse(z.data() + nl_, blade_a_.data());
   if (!structure_.mass_mistuned) {
-    if (structure_.mistuned()) correct(blade_acc_h_, blade_acc_a_);
-    solve();
+    apply_mistuning();
+    solve(true);
     return;
   }
   int iterations = 0;
   double previous_change = std::numeric_limits<double>::infinity();
   while (true) {
-    correct(blade_acc_h_, blade_acc_a_);
-    solve();
+    apply_mistuning();
+    solve(true);
     ++iterations;
-    transform_.inverse(acc_h, blade_new_h_.data());
-    transform_.inverse(acc_a, blade_new_a_.data());
+    transform_.inverse(acc_h.data(), blade_new_h_.data());
+    transform_.inverse(acc_a.data(), blade_new_a_.data());
     double change = 0.0, size = 0.0;
     for (int n = 0; n < blades_; ++n) {
       change = std::max({change, std::abs(blade_new_h_[n] - blade_acc_h_[n]),
@@ -390,29 +465,21 @@ void RotorMarcher::record(double s, const VectorXcd& z, const VectorXcd& dz) {
     result_.blades[n].h.push_back(blade_new_h_[n] * c);
     result_.blades[n].alpha.push_back(blade_new_a_[n]);
   }
-  const Complex* acc_h = dz.data() + 2 * nl_;
-  const Complex* acc_a = acc_h + nl_;
-  for (int row = 0; row < 2; ++row) {
-    const auto& force = row == 0 ? force_lift_ : force_moment_;
-    for (int l = 0; l < nl_; ++l) {
-      const auto& m = aero_.added_mass[l];
-      wave_force_[l] = force[l] + m(row, 0) * acc_h[l] + m(row, 1) * acc_a[l];
-    }
+  for (int f = 0; f < 2; ++f) {
+    wave_force_ = force(f) + added_mass_[f][0] * segment(dz, 2) +
+                  added_mass_[f][1] * segment(dz, 3);
     transform_.inverse(wave_force_.data(), blade_new_h_.data());
     for (int n = 0; n < blades_; ++n) {
-      auto& series = row == 0 ? result_.blades[n].lift : result_.blades[n].moment;
-      series.push_back(blade_new_h_[n] * (row == 0 ? q : q * c));
+      auto& series = f == 0 ? result_.blades[n].lift : result_.blades[n].moment;
+      series.push_back(blade_new_h_[n] * (f == 0 ? q : q * c));
     }
   }
 }
 
 int RotorMarcher::check_interval() const {
   // About 2e5 complex updates between checks (well under a millisecond), and 1% of the run.
-  const long work = 4L * (4 * nl_ + nc_) + (direct() ? static_cast<long>(nc_) *
-                                                          (settings_.history_steps
-                                                               ? *settings_.history_steps
-                                                               : settings_.steps / 2)
-                                                    : 0L);
+  const long history = settings_.history_steps ? *settings_.history_steps : settings_.steps / 2;
+  const long work = 4L * z_.size() + (direct() ? lag_count_ * history : 0L);
   const long by_work = std::max(1L, 200000L / std::max(1L, work));
   return static_cast<int>(std::clamp<long>(by_work, 1, std::max(1, settings_.steps / 100)));
 }
@@ -422,16 +489,14 @@ MarchResult RotorMarcher::run(const ProgressCallback& progress) {
   const int steps = settings_.steps;
   const int every = settings_.output_every;
   const int interval = check_interval();
-  int step = 0;
-  for (; step < steps; ++step) {
-    if (progress && step % interval == 0 && !progress(static_cast<double>(step) / steps)) {
+  for (step_ = 0; step_ < steps; ++step_) {
+    if (progress && step_ % interval == 0 && !progress(static_cast<double>(step_) / steps)) {
       result_.cancelled = true;
       break;
     }
-    const double s = step * ds_;
-    result_.steps = step;
-    if (direct()) sum_history(step);
-    derivative(s, z_, Stage::start, k1_, step % every == 0);
+    const double s = step_ * ds_;
+    if (direct()) sum_history(step_);
+    derivative(s, z_, Stage::start, k1_, step_ % every == 0);
     stage_state_.noalias() = z_ + (0.5 * ds_) * k1_;
     derivative(s + 0.5 * ds_, stage_state_, Stage::half, k2_, false);
     stage_state_.noalias() = z_ + (0.5 * ds_) * k2_;
@@ -439,12 +504,12 @@ MarchResult RotorMarcher::run(const ProgressCallback& progress) {
     stage_state_.noalias() = z_ + ds_ * k3_;
     derivative(s + ds_, stage_state_, Stage::end, k4_, false);
     z_ += (ds_ / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
-    if (direct()) store_inputs(step + 1, z_);
+    if (direct()) store_inputs(step_ + 1, z_);
   }
-  result_.steps = step;
+  result_.steps = step_;
   // The state reached (end of the run, or where it was cancelled) is always the last sample.
-  if (direct()) sum_history(step);
-  derivative(step * ds_, z_, Stage::start, k1_, true);
+  if (direct()) sum_history(step_);
+  derivative(step_ * ds_, z_, Stage::start, k1_, true);
   result_.march_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   result_.mass_iterations_max = mass_iterations_max_;
