@@ -103,7 +103,8 @@ LagLayout lag_layout(const AeroStateSpace& aero) {
 }
 
 // RK4 march of the rotor in IBPA coordinates. State z (complex, half spectrum l = 0..nl-1):
-// [H_l, A_l, H_l', A_l', then one segment per lag block] (lag segments: recursive only).
+// [H_l, A_l, H_l', A_l', lag states] with the lag states (recursive only) kind after kind,
+// pole after pole, the IBPA fastest.
 class RotorMarcher {
  public:
   RotorMarcher(const std::vector<BladeProperties>& blades, const FlowConditions& flow,
@@ -121,9 +122,6 @@ class RotorMarcher {
   // The lag values of one kind as an nl x poles array, inside a flat lag array.
   auto kind_of(Complex* lag, const LagKind& kind) const {
     return Eigen::Map<Eigen::ArrayXXcd>(lag + kind.first, nl_, kind.poles);
-  }
-  auto kind_of(const Complex* lag, const LagKind& kind) const {
-    return Eigen::Map<const Eigen::ArrayXXcd>(lag + kind.first, nl_, kind.poles);
   }
   auto kind_of(const ArrayXd& values, const LagKind& kind) const {
     return Eigen::Map<const Eigen::ArrayXXd>(values.data() + kind.first, nl_, kind.poles);
