@@ -43,13 +43,21 @@ std::optional<double> decay_time_from_peaks(const std::vector<double>& t,
       is_peak.push_back(peak);
     }
   }
-  // Heights of the peaks that have a trough on either side, the last two of them.
-  std::optional<Peak> earlier, later;
+  // Heights of the peaks that have a trough on either side (and of the troughs between peaks,
+  // measured downwards), the last two of each kind; the kind whose pair ends later is used, so
+  // a record and its mirror image give the same answer.
+  std::optional<Peak> pair[2][2];  // [kind: peak, trough][earlier, later]
   for (std::size_t i = 1; i + 1 < extrema.size(); ++i) {
-    if (!is_peak[i] || is_peak[i - 1] || is_peak[i + 1]) continue;
-    earlier = later;
-    later = Peak{extrema[i].t, extrema[i].x - 0.5 * (extrema[i - 1].x + extrema[i + 1].x)};
+    if (is_peak[i - 1] == is_peak[i] || is_peak[i + 1] == is_peak[i]) continue;
+    const int kind = is_peak[i] ? 0 : 1;
+    const double height = extrema[i].x - 0.5 * (extrema[i - 1].x + extrema[i + 1].x);
+    pair[kind][0] = pair[kind][1];
+    pair[kind][1] = Peak{extrema[i].t, kind == 0 ? height : -height};
   }
+  const bool troughs_later = pair[1][1] && (!pair[0][0] || !pair[0][1] ||
+                                            (pair[1][0] && pair[1][1]->t > pair[0][1]->t));
+  const std::optional<Peak>& earlier = pair[troughs_later ? 1 : 0][0];
+  const std::optional<Peak>& later = pair[troughs_later ? 1 : 0][1];
   if (!earlier || !later || !(later->x > 0.0)) return std::nullopt;
   return positive_or_empty((later->t - earlier->t) / std::log(earlier->x / later->x));
 }

@@ -14,7 +14,8 @@ namespace indicial {
 // parabola through its three samples, and a peak's height x_i is measured from the mean of the
 // troughs before and after it: the slowly decaying, non-oscillating response of the shed-wake
 // lag states then cancels to second order, while for a pure damped sinusoid the ratio of
-// successive heights is exactly exp(-(t2 - t1) / tau).
+// successive heights is exactly exp(-(t2 - t1) / tau). Troughs count as downward peaks; of the
+// two kinds, the pair that ends later in the record is used.
 // Empty without two peaks between troughs or when the heights do not decrease.
 std::optional<double> decay_time_from_peaks(const std::vector<double>& t,
                                             const std::vector<double>& x);
