@@ -59,9 +59,11 @@ nlohmann::json conventions_json() {
       {"lift", "L along +y"},
       {"moment", "M about the elastic axis, nose down positive"},
       {"normalisation",
-       "L = rho U c C_Lh hdot + rho U^2 c C_La alpha; M = rho U c^2 C_Mh hdot + rho U^2 c^2 C_Ma alpha"},
+       "L = rho U c C_Lh hdot + rho U^2 c C_La alpha; M = rho U c^2 C_Mh hdot + rho U^2 c^2 C_Ma "
+       "alpha"},
       {"blade_offset", "blade m+1 sits at s (sin xi, cos xi) from blade m in chord axes"},
-      {"interblade_phase", "blade m moves as X exp(j (k s + m beta)); beta > 0 means blade m+1 leads"},
+      {"interblade_phase",
+       "blade m moves as X exp(j (k s + m beta)); beta > 0 means blade m+1 leads"},
   };
 }
 

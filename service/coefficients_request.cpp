@@ -46,8 +46,8 @@ CoefficientsRequest read_coefficients_request(const nlohmann::json& body, const 
   parsed.rotor = read_rotor(request, limits, true);
   parsed.reduced_frequencies = read_reduced_frequencies(request, limits);
   parsed.terms = read_solver_terms(request);
-  const auto rows = static_cast<std::int64_t>(parsed.rotor.ibpas.size() *
-                                              parsed.reduced_frequencies.size());
+  const auto rows =
+      static_cast<std::int64_t>(parsed.rotor.ibpas.size() * parsed.reduced_frequencies.size());
   require(rows <= limits.max_coefficient_rows, "/reduced_frequencies",
           "phase angles x frequencies = " + std::to_string(rows) + " exceeds the limit of " +
               std::to_string(limits.max_coefficient_rows));

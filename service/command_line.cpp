@@ -108,7 +108,8 @@ int run_command_line(int argc, char** argv) {
   const auto options = parse_options(std::vector<std::string>(argv + 2, argv + argc));
   if (!options) return 2;
   try {
-    const nlohmann::json response = command->second(parse_request_body(read_input(*options)), *options);
+    const nlohmann::json response =
+        command->second(parse_request_body(read_input(*options)), *options);
     std::cout << response.dump() << "\n";
     return 0;
   } catch (const RequestError& error) {

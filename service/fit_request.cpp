@@ -47,7 +47,8 @@ RationalFit fit_from_json(const nlohmann::json& value, CoefficientForm form,
   fit.form = form;
   try {
     fit.mu = value.at("mu").get<std::vector<double>>();
-    for (const auto& a : value.at("a")) fit.a.emplace_back(a.at("re").get<double>(), a.at("im").get<double>());
+    for (const auto& a : value.at("a"))
+      fit.a.emplace_back(a.at("re").get<double>(), a.at("im").get<double>());
     fit.rms_error = value.at("rms_error").get<double>();
     fit.max_error = value.at("max_error").get<double>();
     fit.condition_number = value.at("condition_number").get<double>();
@@ -115,7 +116,8 @@ FitRequest fit_request_for_rotor(const ObjectReader& request, const CascadeInput
 
 nlohmann::json fit_settings_json(const FitRequest& request) {
   const CascadeFitSettings& settings = request.settings;
-  return {{"poles", request.auto_poles ? nlohmann::json("auto") : nlohmann::json(settings.options.poles)},
+  return {{"poles",
+           request.auto_poles ? nlohmann::json("auto") : nlohmann::json(settings.options.poles)},
           {"tolerance", settings.options.tolerance},
           {"k_max", settings.k_max},
           {"samples", settings.samples}};
@@ -162,7 +164,8 @@ RotorAeroModel rotor_model_from_fit_document(const nlohmann::json& document, int
   const std::vector<double> ibpas = rotor_ibpas(blades);
   for (int l = 0; l < blades; ++l) {
     const nlohmann::json& entry = document.at("ibpas").at(l);
-    model.ibpas.push_back({ibpas[l], fit_from_json(entry.at("C_Lh"), CoefficientForm::bending, pointer),
+    model.ibpas.push_back({ibpas[l],
+                           fit_from_json(entry.at("C_Lh"), CoefficientForm::bending, pointer),
                            fit_from_json(entry.at("C_La"), CoefficientForm::pitching, pointer),
                            fit_from_json(entry.at("C_Mh"), CoefficientForm::bending, pointer),
                            fit_from_json(entry.at("C_Ma"), CoefficientForm::pitching, pointer)});

@@ -13,8 +13,8 @@ FitOutcome obtain_fit(const FitRequest& request, Store* store) {
     outcome.document = compute_fit_document(request, id);
   } else {
     const FitKey key{id, sha256_hex(canonical), INDICIAL_VERSION, canonical};
-    const FitLookup lookup = store->get_or_compute_fit(
-        key, [&] { return compute_fit_document(request, id).dump(); });
+    const FitLookup lookup =
+        store->get_or_compute_fit(key, [&] { return compute_fit_document(request, id).dump(); });
     outcome.document = nlohmann::json::parse(lookup.fit.body);
     outcome.hit = lookup.hit;
   }

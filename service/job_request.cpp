@@ -11,9 +11,9 @@ namespace {
 
 // The top level of a job request.
 ObjectReader job_reader(const nlohmann::json& body) {
-  return ObjectReader(body, "", {"cascade", "blades", "fit", "fit_id", "flow", "structure",
-                                 "mistuning", "initial", "time", "aero", "output", "forcing",
-                                 "options"});
+  return ObjectReader(body, "",
+                      {"cascade", "blades", "fit", "fit_id", "flow", "structure", "mistuning",
+                       "initial", "time", "aero", "output", "forcing", "options"});
 }
 
 // initial[key]: exactly B numbers, scaled (degrees to radians); missing means zeros.
@@ -74,7 +74,8 @@ int dominant_wave(const std::vector<double>& pattern, int blades) {
   double best_magnitude = 0.0;
   for (int l = 0; l < blades && !pattern.empty(); ++l) {
     std::complex<double> sum(0.0);
-    for (int n = 0; n < blades; ++n) sum += pattern[n] * std::polar(1.0, -2.0 * kPi * l * n / blades);
+    for (int n = 0; n < blades; ++n)
+      sum += pattern[n] * std::polar(1.0, -2.0 * kPi * l * n / blades);
     if (std::abs(sum) > best_magnitude * (1.0 + 1e-12)) {
       best = l;
       best_magnitude = std::abs(sum);
@@ -94,10 +95,11 @@ nlohmann::json damping_summary(const JobRequest& job, const MarchResult& result)
   const int blades = job.rotor.blades;
   const Cascade& cascade = job.rotor.cascade.geometry;
   const double ibpa_h =
-      2.0 * kPi * dominant_wave(displaced_or_moving(job.initial.h, job.initial.h_dot), blades) / blades;
-  const double ibpa_a =
-      2.0 * kPi * dominant_wave(displaced_or_moving(job.initial.alpha, job.initial.alpha_dot), blades) /
+      2.0 * kPi * dominant_wave(displaced_or_moving(job.initial.h, job.initial.h_dot), blades) /
       blades;
+  const double ibpa_a =
+      2.0 * kPi *
+      dominant_wave(displaced_or_moving(job.initial.alpha, job.initial.alpha_dot), blades) / blades;
   const std::vector<BladeDecayTimes> eigen = eigen_decay_times(
       job.structure, job.flow, job.rotor.aerodynamics, job.initial, job.settings.coupling);
   nlohmann::json summary = nlohmann::json::array();
@@ -131,7 +133,8 @@ void check_job_limits(const nlohmann::json& body, const Limits& limits) {
   const std::int64_t values = output_values(shape);
   require(values <= limits.max_output_values, "/output/every",
           "the result would hold " + std::to_string(values) + " numbers, over the limit of " +
-              std::to_string(limits.max_output_values) + ": raise output.every or lower time.steps");
+              std::to_string(limits.max_output_values) +
+              ": raise output.every or lower time.steps");
   if (shape.settings.convolution == MarchSettings::Convolution::direct) {
     const std::int64_t history = shape.settings.history_steps.value_or(shape.settings.steps);
     const std::int64_t work = history * shape.settings.steps * shape.blades;
@@ -182,17 +185,19 @@ std::optional<nlohmann::json> march_document(const JobRequest& job,
   for (std::size_t n = 0; n < result.blades.size(); ++n) {
     const BladeHistory& history = result.blades[n];
     std::vector<double> alpha_deg(history.alpha.size());
-    for (std::size_t i = 0; i < alpha_deg.size(); ++i) alpha_deg[i] = history.alpha[i] * 180.0 / kPi;
+    for (std::size_t i = 0; i < alpha_deg.size(); ++i)
+      alpha_deg[i] = history.alpha[i] * 180.0 / kPi;
     blades.push_back({{"blade", n},
                       {"h", history.h},
                       {"alpha_deg", std::move(alpha_deg)},
                       {"lift", history.lift},
                       {"moment", history.moment}});
   }
-  return nlohmann::json{{"t", result.t},
-                        {"blades", std::move(blades)},
-                        {"summary", damping_summary(job, result)},
-                        {"timing", {{"march_seconds", result.march_seconds}, {"steps", result.steps}}}};
+  return nlohmann::json{
+      {"t", result.t},
+      {"blades", std::move(blades)},
+      {"summary", damping_summary(job, result)},
+      {"timing", {{"march_seconds", result.march_seconds}, {"steps", result.steps}}}};
 }
 
 }  // namespace indicial::service

@@ -26,6 +26,7 @@ JobRequest read_job_request(const nlohmann::json& body, const Limits& limits, St
 void check_job_limits(const nlohmann::json& body, const Limits& limits);
 
 // Marches the job; nullopt when `progress` cancelled it.
-std::optional<nlohmann::json> march_document(const JobRequest& job, const ProgressCallback& progress);
+std::optional<nlohmann::json> march_document(const JobRequest& job,
+                                             const ProgressCallback& progress);
 
 }  // namespace indicial::service

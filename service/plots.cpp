@@ -78,8 +78,10 @@ std::string fit_plot_svg(const nlohmann::json& document) {
       std::vector<double> re, im, fit_re, fit_im;
       for (const auto& row : rows) {
         const UnsteadyCoefficients& v = row.coefficients;
-        const std::complex<double> value =
-            c == 0 ? v.lift_h : c == 1 ? v.lift_alpha : c == 2 ? v.moment_h : v.moment_alpha;
+        const std::complex<double> value = c == 0   ? v.lift_h
+                                           : c == 1 ? v.lift_alpha
+                                           : c == 2 ? v.moment_h
+                                                    : v.moment_alpha;
         re.push_back(value.real());
         im.push_back(value.imag());
       }

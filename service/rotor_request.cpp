@@ -45,9 +45,9 @@ std::vector<BladeProperties> read_blade_properties(const ObjectReader& request, 
   require(mistuning.is_array(), pointer, "must be an array");
   std::vector<bool> seen(blades, false);
   for (std::size_t i = 0; i < mistuning.size(); ++i) {
-    const ObjectReader entry(mistuning[i], pointer + "/" + std::to_string(i),
-                             {"blade", "mass", "inertia", "cg_offset", "bending_stiffness",
-                              "torsion_stiffness"});
+    const ObjectReader entry(
+        mistuning[i], pointer + "/" + std::to_string(i),
+        {"blade", "mass", "inertia", "cg_offset", "bending_stiffness", "torsion_stiffness"});
     const int blade = entry.integer("blade", 0, blades - 1);
     require(!seen[blade], entry.pointer_to("blade"), "names a blade already mistuned");
     seen[blade] = true;
@@ -68,7 +68,8 @@ RotorRequest read_rotor_request(const ObjectReader& request, const Limits& limit
   rotor.cascade = read_cascade(request);
   rotor.blades = request.integer("blades", 1, limits.max_blades);
   if (request.has("fit_id")) {
-    require(!request.has("fit"), request.pointer_to("fit_id"), "give either fit or fit_id, not both");
+    require(!request.has("fit"), request.pointer_to("fit_id"),
+            "give either fit or fit_id, not both");
     const std::string pointer = request.pointer_to("fit_id");
     const std::string id = request.string("fit_id");
     require(store != nullptr, pointer, "needs the fit cache (--db) to look the fit up");

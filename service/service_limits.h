@@ -6,13 +6,13 @@
 namespace indicial::service {
 
 struct Limits {
-  int max_blades = 256;                        // blades (or listed IBPAs) per request
-  int max_steps = 1000000;                     // time steps per march
-  std::int64_t max_output_values = 20000000;   // numbers in one result document
+  int max_blades = 256;                           // blades (or listed IBPAs) per request
+  int max_steps = 1000000;                        // time steps per march
+  std::int64_t max_output_values = 20000000;      // numbers in one result document
   std::int64_t max_body_bytes = 8 * 1024 * 1024;  // request body size
-  int max_queued_jobs = 64;                    // jobs waiting for a worker
-  int max_frequencies = 4001;                  // reduced frequencies per coefficient request
-  std::int64_t max_coefficient_rows = 100000;  // IBPAs x frequencies per synchronous request
+  int max_queued_jobs = 64;                       // jobs waiting for a worker
+  int max_frequencies = 4001;                     // reduced frequencies per coefficient request
+  std::int64_t max_coefficient_rows = 100000;     // IBPAs x frequencies per synchronous request
 
   // The defaults overridden by INDICIAL_MAX_BLADES, INDICIAL_MAX_STEPS,
   // INDICIAL_MAX_OUTPUT_VALUES, INDICIAL_MAX_BODY_BYTES, INDICIAL_MAX_QUEUED_JOBS,

@@ -11,10 +11,11 @@ nlohmann::json modes_json(const std::vector<AeroelasticMode>& modes, bool& stabl
   nlohmann::json list = nlohmann::json::array();
   for (const AeroelasticMode& mode : modes) {
     stable = stable && mode.eigenvalue.real() < 0.0;
-    list.push_back({{"frequency_hz", mode.frequency_hz},
-                    {"damping_ratio", mode.damping_ratio},
-                    {"decay_time", mode.decay_time ? nlohmann::json(*mode.decay_time) : nlohmann::json()},
-                    {"eigenvalue", complex_json(mode.eigenvalue)}});
+    list.push_back(
+        {{"frequency_hz", mode.frequency_hz},
+         {"damping_ratio", mode.damping_ratio},
+         {"decay_time", mode.decay_time ? nlohmann::json(*mode.decay_time) : nlohmann::json()},
+         {"eigenvalue", complex_json(mode.eigenvalue)}});
   }
   return list;
 }
@@ -22,13 +23,15 @@ nlohmann::json modes_json(const std::vector<AeroelasticMode>& modes, bool& stabl
 }  // namespace
 
 nlohmann::json stability_document(const nlohmann::json& body, const Limits& limits, Store* store) {
-  const ObjectReader request(body, "", {"cascade", "blades", "fit", "fit_id", "flow", "structure",
-                                        "mistuning", "aero", "options"});
+  const ObjectReader request(
+      body, "",
+      {"cascade", "blades", "fit", "fit_id", "flow", "structure", "mistuning", "aero", "options"});
   const FlowConditions flow = read_flow(request);
   const int blades = request.integer("blades", 1, limits.max_blades);
   const std::vector<BladeProperties> structure = read_blade_properties(request, blades);
   bool coupling = true;
-  if (request.has("aero")) coupling = request.object("aero", {"coupling"}).boolean_or("coupling", true);
+  if (request.has("aero"))
+    coupling = request.object("aero", {"coupling"}).boolean_or("coupling", true);
   const bool mistuned = is_mistuned(structure);
   require(!mistuned || blades <= 128, "/blades",
           "the mistuned rotor's eigen-analysis is limited to 128 blades");
@@ -38,20 +41,22 @@ nlohmann::json stability_document(const nlohmann::json& body, const Limits& limi
   nlohmann::json tuned = nlohmann::json::array();
   for (const IbpaModes& wave :
        tuned_rotor_modes(structure.front(), flow, rotor.aerodynamics, coupling)) {
-    tuned.push_back({{"ibpa_deg", wave.ibpa * 180.0 / kPi}, {"modes", modes_json(wave.modes, stable)}});
+    tuned.push_back(
+        {{"ibpa_deg", wave.ibpa * 180.0 / kPi}, {"modes", modes_json(wave.modes, stable)}});
   }
   nlohmann::json full = nullptr;
   if (mistuned) {
     bool full_stable = true;
-    full = {{"modes", modes_json(rotor_modes(structure, flow, rotor.aerodynamics, coupling), full_stable)}};
+    full = {{"modes",
+             modes_json(rotor_modes(structure, flow, rotor.aerodynamics, coupling), full_stable)}};
     stable = full_stable;
   }
   return {{"tuned", std::move(tuned)}, {"mistuned", std::move(full)}, {"stable", stable}};
 }
 
 nlohmann::json forces_document(const nlohmann::json& body, const Limits& limits, Store* store) {
-  const ObjectReader request(body, "", {"cascade", "blades", "fit", "fit_id", "flow", "motion",
-                                        "aero", "options"});
+  const ObjectReader request(
+      body, "", {"cascade", "blades", "fit", "fit_id", "flow", "motion", "aero", "options"});
   const FlowConditions flow = read_flow(request);
   const int blades = request.integer("blades", 1, limits.max_blades);
   const ObjectReader motion = request.object("motion", {"time_step", "h", "alpha_deg"});
@@ -81,7 +86,8 @@ nlohmann::json forces_document(const nlohmann::json& body, const Limits& limits,
   require(static_cast<std::int64_t>(samples) * blades * 3 <= limits.max_output_values, "/motion",
           "the histories exceed the output limit");
   bool coupling = true;
-  if (request.has("aero")) coupling = request.object("aero", {"coupling"}).boolean_or("coupling", true);
+  if (request.has("aero"))
+    coupling = request.object("aero", {"coupling"}).boolean_or("coupling", true);
   const RotorRequest rotor = read_rotor_request(request, limits, store);
 
   const PrescribedMotionForces forces =

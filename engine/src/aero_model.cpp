@@ -15,10 +15,14 @@ constexpr Coefficient kCoefficients[] = {Coefficient::lift_h, Coefficient::lift_
 
 const char* name_of(Coefficient coefficient) {
   switch (coefficient) {
-    case Coefficient::lift_h: return "C_Lh";
-    case Coefficient::lift_alpha: return "C_La";
-    case Coefficient::moment_h: return "C_Mh";
-    case Coefficient::moment_alpha: return "C_Ma";
+    case Coefficient::lift_h:
+      return "C_Lh";
+    case Coefficient::lift_alpha:
+      return "C_La";
+    case Coefficient::moment_h:
+      return "C_Mh";
+    case Coefficient::moment_alpha:
+      return "C_Ma";
   }
   return "";
 }
@@ -38,8 +42,8 @@ bool is_coupling(Coefficient coefficient) {
 }
 
 void validate_fit(const RationalFit& fit, Coefficient coefficient, int l) {
-  const std::string where = std::string(name_of(coefficient)) + " at IBPA index " +
-                            std::to_string(l);
+  const std::string where =
+      std::string(name_of(coefficient)) + " at IBPA index " + std::to_string(l);
   const int extra = fit.form == CoefficientForm::bending ? 2 : 3;
   if (fit.form != form_of(coefficient)) {
     throw std::invalid_argument(where + " has the wrong form (bending/pitching)");
@@ -79,10 +83,14 @@ void validate_conjugate_pair(const RationalFit& fit, const RationalFit& mirror,
 
 const RationalFit& fit_of(const IbpaModel& model, Coefficient coefficient) {
   switch (coefficient) {
-    case Coefficient::lift_h: return model.lift_h;
-    case Coefficient::lift_alpha: return model.lift_alpha;
-    case Coefficient::moment_h: return model.moment_h;
-    case Coefficient::moment_alpha: return model.moment_alpha;
+    case Coefficient::lift_h:
+      return model.lift_h;
+    case Coefficient::lift_alpha:
+      return model.lift_alpha;
+    case Coefficient::moment_h:
+      return model.moment_h;
+    case Coefficient::moment_alpha:
+      return model.moment_alpha;
   }
   return model.lift_h;
 }
@@ -99,8 +107,8 @@ void validate(const RotorAeroModel& model) {
     for (Coefficient coefficient : kCoefficients) {
       validate_fit(fit_of(ibpa, coefficient), coefficient, l);
       validate_conjugate_pair(fit_of(ibpa, coefficient),
-                              fit_of(model.ibpas[(blades - l) % blades], coefficient),
-                              coefficient, l);
+                              fit_of(model.ibpas[(blades - l) % blades], coefficient), coefficient,
+                              l);
     }
   }
 }

@@ -77,10 +77,9 @@ std::vector<IbpaModel> fit_cascade(const Cascade& cascade, const std::vector<dou
       model = &fitted.back().second;
     }
     const bool mirrored = wrap_ibpa(ibpa) > kPi + kAngleTolerance;
-    models.push_back(mirrored ? conjugated(*model, ibpa) : IbpaModel{ibpa, model->lift_h,
-                                                                      model->lift_alpha,
-                                                                      model->moment_h,
-                                                                      model->moment_alpha});
+    models.push_back(mirrored ? conjugated(*model, ibpa)
+                              : IbpaModel{ibpa, model->lift_h, model->lift_alpha, model->moment_h,
+                                          model->moment_alpha});
   }
   return models;
 }

@@ -12,9 +12,11 @@ const Complex kI(0.0, 1.0);
 
 CascadeKernel::CascadeKernel(const Cascade& cascade, double ibpa)
     : ibpa_(wrap_ibpa(ibpa)),
-      offset_(cascade.pitch_chord_ratio * Complex(std::sin(cascade.stagger), std::cos(cascade.stagger))),
-      zero_ibpa_offset_(ibpa_ == 0.0 ? kI * kPi * std::sin(cascade.stagger) / cascade.pitch_chord_ratio
-                                     : Complex(0.0)),
+      offset_(cascade.pitch_chord_ratio *
+              Complex(std::sin(cascade.stagger), std::cos(cascade.stagger))),
+      zero_ibpa_offset_(ibpa_ == 0.0
+                            ? kI * kPi * std::sin(cascade.stagger) / cascade.pitch_chord_ratio
+                            : Complex(0.0)),
       pitch_(cascade.pitch_chord_ratio),
       cos_stagger_(std::cos(cascade.stagger)) {}
 
@@ -27,7 +29,7 @@ Complex CascadeKernel::row_sum_minus_pole(Complex z) const {
   const double beta = ibpa_;
   if (std::norm(z) < 0.25) {
     const Complex ja = kI * (beta - kPi);
-    Complex numerator(0.0);    // (pi z exp(j a z) - sin(pi z)) / z^2
+    Complex numerator(0.0);     // (pi z exp(j a z) - sin(pi z)) / z^2
     Complex denominator = kPi;  // sin(pi z) / z
     Complex power_a = 1.0;      // (j a)^n z^(n-1) / n!
     for (int n = 1; n <= 40; ++n) {
@@ -46,9 +48,11 @@ Complex CascadeKernel::row_sum_minus_pole(Complex z) const {
     return numerator / denominator;
   }
   if (z.imag() >= 0.0) {
-    return -2.0 * kPi * kI * std::exp(kI * beta * z) / (1.0 - std::exp(2.0 * kPi * kI * z)) - 1.0 / z;
+    return -2.0 * kPi * kI * std::exp(kI * beta * z) / (1.0 - std::exp(2.0 * kPi * kI * z)) -
+           1.0 / z;
   }
-  return 2.0 * kPi * kI * std::exp(kI * (beta - 2.0 * kPi) * z) / (1.0 - std::exp(-2.0 * kPi * kI * z)) -
+  return 2.0 * kPi * kI * std::exp(kI * (beta - 2.0 * kPi) * z) /
+             (1.0 - std::exp(-2.0 * kPi * kI * z)) -
          1.0 / z;
 }
 

@@ -73,9 +73,9 @@ CoefficientSolver::CoefficientSolver(const Cascade& cascade, double ibpa, int te
   if (!own_wake) {
     own_wake = std::make_shared<OwnWake>(x, n_terms, kNearWakeLength, max_reduced_frequency);
   }
-  setup_ = std::make_unique<Setup>(
-      n_terms, cascade.elastic_axis,
-      WakeField(kernel, x, kNearWakeLength, max_reduced_frequency), std::move(own_wake));
+  setup_ = std::make_unique<Setup>(n_terms, cascade.elastic_axis,
+                                   WakeField(kernel, x, kNearWakeLength, max_reduced_frequency),
+                                   std::move(own_wake));
   Setup& s = *setup_;
   const double weight = kPi / points;
 
@@ -84,7 +84,8 @@ CoefficientSolver::CoefficientSolver(const Cascade& cascade, double ibpa, int te
   s.projector.resize(n_terms, points);
   for (int a = 0; a < points; ++a) {
     basis(a, 0) = weight * (1.0 + std::cos(theta[a]));
-    for (int n = 1; n < n_terms; ++n) basis(a, n) = weight * std::sin(n * theta[a]) * std::sin(theta[a]);
+    for (int n = 1; n < n_terms; ++n)
+      basis(a, n) = weight * std::sin(n * theta[a]) * std::sin(theta[a]);
     for (int m = 0; m < n_terms; ++m) s.projector(m, a) = weight * std::cos(m * theta[a]);
   }
 
@@ -185,7 +186,8 @@ std::vector<CoefficientRow> coefficient_table(const Cascade& cascade,
     return found->second;
   };
   std::map<double, Eigen::VectorXcd> own_projections;  // by |k|: shared by every IBPA
-  auto own_projection_for = [&](const CoefficientSolver& solver, double k) -> const Eigen::VectorXcd& {
+  auto own_projection_for = [&](const CoefficientSolver& solver,
+                                double k) -> const Eigen::VectorXcd& {
     auto found = own_projections.find(k);
     if (found == own_projections.end()) {
       found = own_projections.emplace(k, solver.own_wake_projection(k)).first;
@@ -199,7 +201,8 @@ std::vector<CoefficientRow> coefficient_table(const Cascade& cascade,
     for (double k : reduced_frequencies) {
       const double ibpa_solved = k >= 0.0 ? ibpa : -ibpa;
       const CoefficientSolver& solver = solver_for(ibpa_solved);
-      const UnsteadyCoefficients c = solver.at(std::abs(k), own_projection_for(solver, std::abs(k)));
+      const UnsteadyCoefficients c =
+          solver.at(std::abs(k), own_projection_for(solver, std::abs(k)));
       rows.push_back({ibpa, k, k >= 0.0 ? c : conjugate(c)});
     }
   }

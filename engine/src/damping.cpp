@@ -54,8 +54,8 @@ std::optional<double> decay_time_from_peaks(const std::vector<double>& t,
     pair[kind][0] = pair[kind][1];
     pair[kind][1] = Peak{extrema[i].t, kind == 0 ? height : -height};
   }
-  const bool troughs_later = pair[1][1] && (!pair[0][0] || !pair[0][1] ||
-                                            (pair[1][0] && pair[1][1]->t > pair[0][1]->t));
+  const bool troughs_later =
+      pair[1][1] && (!pair[0][0] || !pair[0][1] || (pair[1][0] && pair[1][1]->t > pair[0][1]->t));
   const std::optional<Peak>& earlier = pair[troughs_later ? 1 : 0][0];
   const std::optional<Peak>& later = pair[troughs_later ? 1 : 0][1];
   if (!earlier || !later || !(later->x > 0.0)) return std::nullopt;
@@ -63,8 +63,8 @@ std::optional<double> decay_time_from_peaks(const std::vector<double>& t,
 }
 
 std::optional<double> bending_decay_time(Complex lift_h, double mass, const FlowConditions& flow) {
-  return positive_or_empty(-2.0 * mass / (flow.density * flow.velocity * flow.chord *
-                                          lift_h.real()));
+  return positive_or_empty(-2.0 * mass /
+                           (flow.density * flow.velocity * flow.chord * lift_h.real()));
 }
 
 std::optional<double> torsion_decay_time(Complex moment_alpha, double inertia_elastic_axis,

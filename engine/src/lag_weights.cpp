@@ -8,8 +8,7 @@ namespace indicial::detail {
 // phi1 = (1 - exp(-x)) / x, phi2 = (x - 1 + exp(-x)) / x^2 (Taylor series for small x).
 ExponentialWeightArrays exponential_weights(const Eigen::ArrayXd& decay_rate, double tau) {
   const Eigen::Index size = decay_rate.size();
-  ExponentialWeightArrays weights{Eigen::ArrayXd(size), Eigen::ArrayXd(size),
-                                  Eigen::ArrayXd(size)};
+  ExponentialWeightArrays weights{Eigen::ArrayXd(size), Eigen::ArrayXd(size), Eigen::ArrayXd(size)};
   for (Eigen::Index i = 0; i < size; ++i) {
     const double x = decay_rate[i] * tau;
     double phi1, phi2;

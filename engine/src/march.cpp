@@ -169,8 +169,8 @@ class RotorMarcher {
   ArrayXcd lag_, forces_, residual_[2], correction_[2], wave_force_;  // forces_: [lift, moment]
   std::vector<int> lag_input_;  // per lag state: its input's index in the state z (H' or A)
   std::vector<int> lag_force_;  // per lag state: the force it adds to, index in forces_
-  std::vector<double> blade_h_, blade_a_, blade_acc_h_, blade_acc_a_, blade_new_h_,
-      blade_new_a_, blade_c_h_, blade_c_a_;
+  std::vector<double> blade_h_, blade_a_, blade_acc_h_, blade_acc_a_, blade_new_h_, blade_new_a_,
+      blade_c_h_, blade_c_a_;
   long mass_iterations_ = 0;
   long mass_solves_ = 0;
   int mass_iterations_max_ = 0;
@@ -223,7 +223,8 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
   if (contraction >= 1.0) {
     throw std::invalid_argument(
         "the blades' mass matrices differ too much from their mean for the mass iteration "
-        "(contraction bound " + std::to_string(contraction) + " >= 1)");
+        "(contraction bound " +
+        std::to_string(contraction) + " >= 1)");
   }
 
   // Initial state: displacements and impulsive velocities, lag states at the steady flow.
@@ -261,8 +262,8 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
       lag_force_[i] = kind.force * nl_ + l;
     }
   }
-  for (auto* v : {&blade_h_, &blade_a_, &blade_acc_h_, &blade_acc_a_, &blade_new_h_,
-                  &blade_new_a_, &blade_c_h_, &blade_c_a_}) {
+  for (auto* v : {&blade_h_, &blade_a_, &blade_acc_h_, &blade_acc_a_, &blade_new_h_, &blade_new_a_,
+                  &blade_c_h_, &blade_c_a_}) {
     v->assign(blades_, 0.0);
   }
 
@@ -322,9 +323,8 @@ void RotorMarcher::sum_history(int step) {
     }
     if (kind.dof == 1 && (!bounded || step < window)) {
       const auto mu = kind_of(lags_.decay_rate, kind);
-      const Eigen::ArrayXXd outside =
-          bounded ? Eigen::ArrayXXd((-mu * (window * ds_)).exp())
-                  : Eigen::ArrayXXd::Zero(nl_, kind.poles);
+      const Eigen::ArrayXXd outside = bounded ? Eigen::ArrayXXd((-mu * (window * ds_)).exp())
+                                              : Eigen::ArrayXXd::Zero(nl_, kind.poles);
       sum += initial_pitch_.replicate(1, kind.poles) / mu * ((-mu * (step * ds_)).exp() - outside);
     }
   }
@@ -374,8 +374,8 @@ void RotorMarcher::derivative(double s, const VectorXcd& z, Stage stage, VectorX
   for (int f = 0; f < 2; ++f) residual_[f] = force(f);
   if (forcing_ibpa_ >= 0) {
     const double phase = forcing_frequency_ * s;
-    const Complex wave = forcing_sign_ == 0 ? Complex(std::cos(phase), 0.0)
-                                            : std::polar(1.0, forcing_sign_ * phase);
+    const Complex wave =
+        forcing_sign_ == 0 ? Complex(std::cos(phase), 0.0) : std::polar(1.0, forcing_sign_ * phase);
     for (int f = 0; f < 2; ++f) residual_[f][forcing_ibpa_] += forcing_amplitude_[f] * wave;
   }
   residual_[0] -= structure_.mean.stiffness(0, 0) * segment(z, 0);
@@ -464,8 +464,8 @@ void RotorMarcher::record(double s, const VectorXcd& z, const VectorXcd& dz) {
     result_.blades[n].alpha.push_back(blade_new_a_[n]);
   }
   for (int f = 0; f < 2; ++f) {
-    wave_force_ = force(f) + added_mass_[f][0] * segment(dz, 2) +
-                  added_mass_[f][1] * segment(dz, 3);
+    wave_force_ =
+        force(f) + added_mass_[f][0] * segment(dz, 2) + added_mass_[f][1] * segment(dz, 3);
     transform_.inverse(wave_force_.data(), blade_new_h_.data());
     for (int n = 0; n < blades_; ++n) {
       auto& series = f == 0 ? result_.blades[n].lift : result_.blades[n].moment;

@@ -11,7 +11,7 @@ namespace {
 // A not-a-knot cubic spline through samples y_i at spacing h: its derivatives at the samples and
 // its value and slope halfway between them.
 struct Spline {
-  std::vector<double> first, second;        // at the samples
+  std::vector<double> first, second;         // at the samples
   std::vector<double> middle, middle_first;  // at the interval midpoints
 };
 
@@ -69,8 +69,8 @@ WaveSeries wave_series(const std::vector<std::vector<double>>& motion, double sc
     splines.push_back(not_a_knot_spline(scaled[n], ds));
   }
   WaveSeries series;
-  for (auto* v : {&series.value, &series.first, &series.second, &series.middle,
-                  &series.middle_first}) {
+  for (auto* v :
+       {&series.value, &series.first, &series.second, &series.middle, &series.middle_first}) {
     v->assign(static_cast<std::size_t>(samples) * nl, 0.0);
   }
   std::vector<double> across(blades);
@@ -147,8 +147,8 @@ PrescribedMotionForces prescribed_motion_forces(const RotorAeroModel& model,
       const Eigen::Vector2cd x(h.value[at + l], alpha.value[at + l]);
       const Eigen::Vector2cd v(h.first[at + l], alpha.first[at + l]);
       const Eigen::Vector2cd a(h.second[at + l], alpha.second[at + l]);
-      const Eigen::Vector2cd f = aero.position_gain[l] * x + aero.velocity_gain[l] * v +
-                                 aero.added_mass[l] * a;
+      const Eigen::Vector2cd f =
+          aero.position_gain[l] * x + aero.velocity_gain[l] * v + aero.added_mass[l] * a;
       lift[l] = f[0];
       moment[l] = f[1];
     }

@@ -22,12 +22,10 @@ RotorStructure::RotorStructure(const std::vector<BladeProperties>& properties,
     mass_mistuned = mass_mistuned || !(properties[n].mass == properties[0].mass &&
                                        properties[n].inertia == properties[0].inertia &&
                                        properties[n].cg_offset == properties[0].cg_offset);
-    stiffness_mistuned =
-        stiffness_mistuned ||
-        !(properties[n].bending_stiffness == properties[0].bending_stiffness &&
-          properties[n].torsion_stiffness == properties[0].torsion_stiffness);
-    largest_mass_deviation =
-        std::max(largest_mass_deviation, mass_deviation.back().operatorNorm());
+    stiffness_mistuned = stiffness_mistuned ||
+                         !(properties[n].bending_stiffness == properties[0].bending_stiffness &&
+                           properties[n].torsion_stiffness == properties[0].torsion_stiffness);
+    largest_mass_deviation = std::max(largest_mass_deviation, mass_deviation.back().operatorNorm());
   }
   // A tuned rotor's mean is its blade exactly (no round-off deviation).
   if (!mass_mistuned) {

@@ -37,8 +37,8 @@ Eigen::Matrix2cd mistuning_harmonic(const std::vector<Eigen::Matrix2d>& deviatio
 }
 
 double reference_frequency(const StructuralMatrices& mean) {
-  return std::sqrt(std::sqrt(mean.stiffness(0, 0) / mean.mass(0, 0) * mean.stiffness(1, 1) /
-                             mean.mass(1, 1)));
+  return std::sqrt(
+      std::sqrt(mean.stiffness(0, 0) / mean.mass(0, 0) * mean.stiffness(1, 1) / mean.mass(1, 1)));
 }
 
 AeroelasticSystem assemble(const detail::RotorStructure& structure, const AeroStateSpace& aero,
@@ -69,8 +69,7 @@ AeroelasticSystem assemble(const detail::RotorStructure& structure, const AeroSt
   for (int w = 0; w < waves; ++w) {
     const int l = ibpas[w], o = system.offset[w];
     mass.block<2, 2>(2 * w, 2 * w) = structure.mean.mass.cast<Complex>() - aero.added_mass[l];
-    force.block<2, 2>(2 * w, o) =
-        aero.position_gain[l] - structure.mean.stiffness.cast<Complex>();
+    force.block<2, 2>(2 * w, o) = aero.position_gain[l] - structure.mean.stiffness.cast<Complex>();
     force.block<2, 2>(2 * w, o + 2) = aero.velocity_gain[l];
     for (int i = aero.first_channel[l]; i < aero.first_channel[l + 1]; ++i) {
       force(2 * w + aero.channels[i].force, o + 4 + i - aero.first_channel[l]) +=
@@ -183,8 +182,8 @@ VectorXcd initial_state(const AeroelasticSystem& system, const AeroStateSpace& a
                                     std::to_string(blades) + ")");
       }
       for (int n = 0; n < blades; ++n) {
-        z[o + f] += values[n] * scales[f] * std::polar(1.0 / blades,
-                                                       -2.0 * kPi * ((n * l) % blades) / blades);
+        z[o + f] += values[n] * scales[f] *
+                    std::polar(1.0 / blades, -2.0 * kPi * ((n * l) % blades) / blades);
       }
     }
     for (int i = aero.first_channel[l]; i < aero.first_channel[l + 1]; ++i) {
@@ -205,8 +204,8 @@ std::vector<IbpaModes> tuned_rotor_modes(const BladeProperties& blade, const Flo
   const AeroStateSpace aero = realise(model, coupling, model.blades());
   std::vector<IbpaModes> result;
   for (int l = 0; l < model.blades(); ++l) {
-    result.push_back({model.ibpas[l].ibpa,
-                      structural_modes(solve(assemble(structure, aero, {l})), flow)});
+    result.push_back(
+        {model.ibpas[l].ibpa, structural_modes(solve(assemble(structure, aero, {l})), flow)});
   }
   return result;
 }
@@ -250,8 +249,8 @@ std::vector<BladeDecayTimes> eigen_decay_times(const std::vector<BladeProperties
   for (const auto& group : groups) {
     const AeroelasticSystem system = assemble(structure, aero, group);
     const Eigensystem eigen = solve(system);
-    const VectorXcd modal = eigen.eigenvectors.partialPivLu().solve(
-        initial_state(system, aero, initial, flow));
+    const VectorXcd modal =
+        eigen.eigenvectors.partialPivLu().solve(initial_state(system, aero, initial, flow));
     for (int k = 0; k < eigen.eigenvalues.size(); ++k) {
       if (!eigen.structural[k]) continue;
       const AeroelasticMode mode = mode_of(eigen.eigenvalues[k], eigen.share[k], flow);

@@ -39,7 +39,8 @@ WakeField::WakeField(const CascadeKernel& kernel, std::vector<double> field_poin
     }
     for (std::size_t t = 0; t < far_field_.size(); ++t) {
       far_shape_(a, static_cast<Eigen::Index>(t)) =
-          far_field_[t].amplitude * std::exp(kI * far_field_[t].wavenumber * (x - 1.0 - near_length_));
+          far_field_[t].amplitude *
+          std::exp(kI * far_field_[t].wavenumber * (x - 1.0 - near_length_));
     }
   }
 }

@@ -14,8 +14,8 @@ double best_milliseconds(int repeats, const indicial::Cascade& cascade, int blad
   double best = 1e300;
   for (int r = 0; r < repeats; ++r) {
     const auto start = std::chrono::steady_clock::now();
-    const auto rows = indicial::coefficient_table(cascade, indicial::rotor_ibpas(blades),
-                                                  frequencies, 0);
+    const auto rows =
+        indicial::coefficient_table(cascade, indicial::rotor_ibpas(blades), frequencies, 0);
     const auto stop = std::chrono::steady_clock::now();
     if (rows.empty()) return -1.0;
     best = std::min(best, std::chrono::duration<double, std::milli>(stop - start).count());
@@ -38,6 +38,7 @@ int main() {
               indicial::default_galerkin_terms(reference),
               best_milliseconds(5, reference, 64, frequencies));
   std::printf("  s/c 0.5, stagger 60 (terms %d), B = 4:  %8.2f ms\n",
-              indicial::default_galerkin_terms(tight), best_milliseconds(10, tight, 4, frequencies));
+              indicial::default_galerkin_terms(tight),
+              best_milliseconds(10, tight, 4, frequencies));
   return 0;
 }

@@ -46,11 +46,12 @@ Timing timed(const std::vector<BladeProperties>& blades, const RotorAeroModel& m
 
 void report(const char* name, const Timing& timing) {
   const MarchResult& result = timing.result;
-  std::printf("%-50s %7d steps  wall %9.3f ms  cpu %9.3f ms  %8.1f ns/step (cpu)  "
-              "mass iterations mean %.2f max %d\n",
-              name, result.steps, 1e3 * result.march_seconds, 1e3 * timing.cpu_seconds,
-              1e9 * timing.cpu_seconds / result.steps, result.mass_iterations_mean,
-              result.mass_iterations_max);
+  std::printf(
+      "%-50s %7d steps  wall %9.3f ms  cpu %9.3f ms  %8.1f ns/step (cpu)  "
+      "mass iterations mean %.2f max %d\n",
+      name, result.steps, 1e3 * result.march_seconds, 1e3 * timing.cpu_seconds,
+      1e9 * timing.cpu_seconds / result.steps, result.mass_iterations_mean,
+      result.mass_iterations_max);
 }
 
 }  // namespace
@@ -64,12 +65,12 @@ int main() {
   report("B=4 recursive, stiffness mistuned", timed(rotor(4, true, false), four, settings, 20));
   report("B=4 recursive, mass mistuned", timed(rotor(4, true, true), four, settings, 20));
   settings.steps = 40000;
-  report("B=4 recursive, stiffness mistuned, steps x10", timed(rotor(4, true, false), four,
-                                                               settings, 5));
+  report("B=4 recursive, stiffness mistuned, steps x10",
+         timed(rotor(4, true, false), four, settings, 5));
   settings.steps = 4000;
   settings.convolution = MarchSettings::Convolution::direct;
-  report("B=4 direct unbounded, stiffness mistuned", timed(rotor(4, true, false), four, settings,
-                                                           3));
+  report("B=4 direct unbounded, stiffness mistuned",
+         timed(rotor(4, true, false), four, settings, 3));
   settings.history_steps = 400;
   report("B=4 direct, 400-step history", timed(rotor(4, true, false), four, settings, 3));
 

@@ -32,8 +32,7 @@ inline Complex jones_lift_alpha(Complex k) {
 }
 inline Complex jones_moment_alpha(Complex k) {
   const Complex p = kJ * k;
-  return kPi / 4.0 * jones_theodorsen(k) * (1.0 + p / 4.0) - kPi * p / 16.0 -
-         kPi * p * p / 128.0;
+  return kPi / 4.0 * jones_theodorsen(k) * (1.0 + p / 4.0) - kPi * p / 16.0 - kPi * p * p / 128.0;
 }
 
 inline RationalFit make_fit(CoefficientForm form, std::vector<double> mu, std::vector<Complex> a) {
@@ -61,13 +60,12 @@ inline IbpaModel jones_model(double ibpa) {
                           {-kPi, kPi * kJonesB[0], kPi * kJonesB[1], -kPi / 4.0});
   model.moment_h = make_fit(CoefficientForm::bending, mu,
                             {kPi / 4.0, -kPi / 4.0 * kJonesB[0], -kPi / 4.0 * kJonesB[1], 0.0});
-  model.lift_alpha = make_fit(CoefficientForm::pitching, mu,
-                              {-kPi, -kPi * pitch_lag[0], -kPi * pitch_lag[1],
-                               -kPi / 2.0 + kPi * b_over_mu, 0.0});
-  model.moment_alpha = make_fit(
-      CoefficientForm::pitching, mu,
-      {kPi / 4.0, kPi / 4.0 * pitch_lag[0], kPi / 4.0 * pitch_lag[1],
-       kPi / 4.0 * (0.25 - b_over_mu) - kPi / 16.0, -kPi / 128.0});
+  model.lift_alpha =
+      make_fit(CoefficientForm::pitching, mu,
+               {-kPi, -kPi * pitch_lag[0], -kPi * pitch_lag[1], -kPi / 2.0 + kPi * b_over_mu, 0.0});
+  model.moment_alpha = make_fit(CoefficientForm::pitching, mu,
+                                {kPi / 4.0, kPi / 4.0 * pitch_lag[0], kPi / 4.0 * pitch_lag[1],
+                                 kPi / 4.0 * (0.25 - b_over_mu) - kPi / 16.0, -kPi / 128.0});
   return model;
 }
 

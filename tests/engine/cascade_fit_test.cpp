@@ -26,7 +26,10 @@ std::vector<const indicial::RationalFit*> fits_of(const IbpaModel& model) {
 }
 
 Complex coefficient(const indicial::UnsteadyCoefficients& c, int which) {
-  return which == 0 ? c.lift_h : which == 1 ? c.lift_alpha : which == 2 ? c.moment_h : c.moment_alpha;
+  return which == 0   ? c.lift_h
+         : which == 1 ? c.lift_alpha
+         : which == 2 ? c.moment_h
+                      : c.moment_alpha;
 }
 
 }  // namespace

@@ -15,8 +15,8 @@ namespace {
 // a rapidly vanishing one; at beta = 0 the pairs decay like -2 w Re(1/d^2) / m^2 and the tail
 // beyond M is added in that form.
 Complex brute_force_others(const Cascade& cascade, double ibpa, double w, int window) {
-  const Complex d = cascade.pitch_chord_ratio *
-                    Complex(std::sin(cascade.stagger), std::cos(cascade.stagger));
+  const Complex d =
+      cascade.pitch_chord_ratio * Complex(std::sin(cascade.stagger), std::cos(cascade.stagger));
   const bool in_phase = (ibpa == 0.0);
   const int last = in_phase ? window : 8 * window;
   Complex sum(0.0);
@@ -38,8 +38,8 @@ Complex brute_force_others(const Cascade& cascade, double ibpa, double w, int wi
 
 TEST_CASE("the closed-form blade sum equals the brute-force sum over blades", "[kernel]") {
   const int window = 50000;
-  for (const Cascade& cascade : {Cascade{0.5236, 1.0, 0.5}, Cascade{-1.0, 0.5, 0.5},
-                                 Cascade{0.0, 2.0, 0.5}}) {
+  for (const Cascade& cascade :
+       {Cascade{0.5236, 1.0, 0.5}, Cascade{-1.0, 0.5, 0.5}, Cascade{0.0, 2.0, 0.5}}) {
     for (double ibpa : {0.0, kPi / 2.0, kPi, 2.0 * kPi * 7.0 / 8.0, 0.3}) {
       const CascadeKernel kernel(cascade, ibpa);
       for (double w : {-0.9, -0.3, 0.0, 0.2, 0.7, -3.5}) {

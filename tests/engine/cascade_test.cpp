@@ -1,6 +1,6 @@
-#include <catch2/catch.hpp>
-
 #include "indicial/cascade.h"
+
+#include <catch2/catch.hpp>
 
 using indicial::kPi;
 

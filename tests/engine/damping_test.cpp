@@ -1,8 +1,9 @@
+#include "indicial/damping.h"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "aero_test_models.h"
-#include "indicial/damping.h"
 #include "indicial/stability.h"
 
 using namespace indicial;
@@ -28,9 +29,8 @@ Record sampled(double end, int samples, const std::function<double(double)>& f) 
 TEST_CASE("the peak decay time of a damped sinusoid is its time constant", "[damping]") {
   const double tau = 0.05, w = 2 * kPi * 100.0;
   // 60 samples per cycle: the parabolas put the peaks between the samples.
-  const Record record = sampled(0.04, 240, [&](double t) {
-    return std::exp(-t / tau) * std::cos(w * t + 0.3);
-  });
+  const Record record =
+      sampled(0.04, 240, [&](double t) { return std::exp(-t / tau) * std::cos(w * t + 0.3); });
   const auto estimate = decay_time_from_peaks(record.t, record.x);
   REQUIRE(estimate);
   CHECK(*estimate == Approx(tau).epsilon(1e-4));
@@ -51,15 +51,13 @@ TEST_CASE("a record without two decaying peaks has no decay time", "[damping]") 
   const double w = 2 * kPi * 100.0;
   const Record short_record = sampled(0.012, 100, [&](double t) { return std::cos(w * t); });
   CHECK(!decay_time_from_peaks(short_record.t, short_record.x));
-  const Record growing = sampled(0.05, 500, [&](double t) {
-    return std::exp(t / 0.05) * std::cos(w * t);
-  });
+  const Record growing =
+      sampled(0.05, 500, [&](double t) { return std::exp(t / 0.05) * std::cos(w * t); });
   CHECK(!decay_time_from_peaks(growing.t, growing.x));
   CHECK_THROWS_WITH(decay_time_from_peaks({0.0, 1.0}, {1.0}), "t and x must have the same length");
 }
 
-TEST_CASE("frequency-domain decay times are exact for frequency-independent damping",
-          "[damping]") {
+TEST_CASE("frequency-domain decay times are exact for frequency-independent damping", "[damping]") {
   // C_Lh = a0 is a dashpot -rho U c a0 on h, C_Ma = g jk one of -rho U c^3 g on alpha: the
   // single-DOF decay time 2 m / c_d equals the eigenvalue's at any frequency.
   const double a0 = -2.5, g = -0.4;
@@ -71,8 +69,8 @@ TEST_CASE("frequency-domain decay times are exact for frequency-independent damp
   };
   const BladeProperties blade = reference_blade();
   const FlowConditions flow = reference_flow();
-  const auto times = eigen_decay_times({blade}, flow, rotor_model(1, dashpots),
-                                       {{0.001}, {0.01}, {}, {}}, false);
+  const auto times =
+      eigen_decay_times({blade}, flow, rotor_model(1, dashpots), {{0.001}, {0.01}, {}, {}}, false);
   const double omega = 2 * kPi * in_vacuum_frequencies(blade).first_hz;
   const double k = omega * flow.chord / flow.velocity;
   REQUIRE(times[0].bending);
@@ -88,8 +86,8 @@ TEST_CASE("the frequency-domain bending decay time is a first-order estimate of 
   // SPEC 8: read at the in-air frequency, within a few percent of the eigenvalue.
   const BladeProperties blade = reference_blade();
   const FlowConditions flow = reference_flow();
-  const auto times = eigen_decay_times({blade}, flow, rotor_model(1, jones_model),
-                                       {{0.002}, {}, {}, {}}, false);
+  const auto times =
+      eigen_decay_times({blade}, flow, rotor_model(1, jones_model), {{0.002}, {}, {}, {}}, false);
   const double omega = 2 * kPi * in_vacuum_frequencies(blade).first_hz;
   const double k = omega * flow.chord / flow.velocity;
   const auto estimate = bending_decay_time(jones_lift_h(k), blade.mass, flow);

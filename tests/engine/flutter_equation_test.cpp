@@ -67,7 +67,8 @@ TEST_CASE("the fitted model's eigenvalues solve the flutter equation of the coef
       const Complex bending = flutter_root(waves[l].ibpa, false, mode.eigenvalue);
       const Complex torsion = flutter_root(waves[l].ibpa, true, mode.eigenvalue);
       const Complex exact =
-          std::abs(bending - mode.eigenvalue) < std::abs(torsion - mode.eigenvalue) ? bending : torsion;
+          std::abs(bending - mode.eigenvalue) < std::abs(torsion - mode.eigenvalue) ? bending
+                                                                                    : torsion;
       INFO("ibpa " << waves[l].ibpa << " eigenvalue " << mode.eigenvalue << " exact " << exact);
       // Frequencies to the fit's accuracy, decay rates (small real parts) a little looser.
       CHECK(std::abs(exact.imag() - mode.eigenvalue.imag()) < 2e-3 * std::abs(exact.imag()));

@@ -1,8 +1,9 @@
+#include "indicial/influence.h"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "aero_test_models.h"
-#include "indicial/influence.h"
 #include "indicial/prescribed_motion.h"
 
 using namespace indicial;
@@ -10,8 +11,8 @@ using namespace indicial::test;
 
 namespace {
 
-constexpr Coefficient kAll[] = {Coefficient::lift_h, Coefficient::lift_alpha,
-                                Coefficient::moment_h, Coefficient::moment_alpha};
+constexpr Coefficient kAll[] = {Coefficient::lift_h, Coefficient::lift_alpha, Coefficient::moment_h,
+                                Coefficient::moment_alpha};
 
 // Simpson's rule on [a, b] with an even number of intervals.
 template <class F>
@@ -35,9 +36,10 @@ TEST_CASE("the Jones test fits equal the closed-form isolated-airfoil coefficien
   }
 }
 
-TEST_CASE("an indicial function is the inverse Laplace transform of C/jk (bending) or "
-          "C/(jk)^2 (pitching)",
-          "[influence]") {
+TEST_CASE(
+    "an indicial function is the inverse Laplace transform of C/jk (bending) or "
+    "C/(jk)^2 (pitching)",
+    "[influence]") {
   // Bending coefficients multiply the velocity, pitching ones the displacement, so the response
   // to an impulsive acceleration transforms to C(jk = p) / p or C / p^2 (real p > 0).
   const IbpaModel model = synthetic_model(2.0 * kPi / 5.0);
@@ -46,8 +48,8 @@ TEST_CASE("an indicial function is the inverse Laplace transform of C/jk (bendin
     const IndicialFunction function = indicial_function(fit);
     for (double p : {0.4, 1.3}) {
       const Complex transform =
-          simpson([&](double s) { return function.smooth(s) * std::exp(-p * s); }, 0.0,
-                  80.0 / p, 20000) +
+          simpson([&](double s) { return function.smooth(s) * std::exp(-p * s); }, 0.0, 80.0 / p,
+                  20000) +
           function.impulse;
       const double power = fit.form == CoefficientForm::bending ? p : p * p;
       const Complex expected = evaluate(fit, Complex(0.0, -p)) / power;
@@ -94,8 +96,8 @@ TEST_CASE("a single moving blade gets the forces of the superposed traveling wav
 
   const double ds = 0.005, end = 6.0;
   const int samples = static_cast<int>(std::lround(end / ds)) + 1;
-  PrescribedMotion motion{ds, std::vector<std::vector<double>>(blades,
-                                                               std::vector<double>(samples)),
+  PrescribedMotion motion{ds,
+                          std::vector<std::vector<double>>(blades, std::vector<double>(samples)),
                           std::vector<std::vector<double>>(blades, std::vector<double>(samples))};
   for (int i = 0; i < samples; ++i) {
     motion.h[0][i] = h(i * ds);
@@ -103,8 +105,9 @@ TEST_CASE("a single moving blade gets the forces of the superposed traveling wav
   }
   const PrescribedMotionForces forces = prescribed_motion_forces(model, flow, motion);
 
-  const InfluenceFunction lift_h(model, Coefficient::lift_h), lift_a(model, Coefficient::lift_alpha),
-      moment_h(model, Coefficient::moment_h), moment_a(model, Coefficient::moment_alpha);
+  const InfluenceFunction lift_h(model, Coefficient::lift_h),
+      lift_a(model, Coefficient::lift_alpha), moment_h(model, Coefficient::moment_h),
+      moment_a(model, Coefficient::moment_alpha);
   auto convolve = [&](const InfluenceFunction& for_h, const InfluenceFunction& for_alpha, int n,
                       double s) {
     const Complex smooth = simpson(
@@ -165,11 +168,9 @@ TEST_CASE("prescribed traveling waves reproduce the fitted coefficients once tra
       for (int m = 0; m < blades; ++m) {
         for (int i = samples - per_cycle - 4; i < samples - 4; ++i) {
           const Complex wave = std::exp(kJ * (k * i * ds + m * beta));
-          error = std::max({error,
-                            std::abs(forces.blades[m].lift[i] - (lift * wave).real()) /
-                                std::abs(lift),
-                            std::abs(forces.blades[m].moment[i] - (moment * wave).real()) /
-                                std::abs(moment)});
+          error = std::max(
+              {error, std::abs(forces.blades[m].lift[i] - (lift * wave).real()) / std::abs(lift),
+               std::abs(forces.blades[m].moment[i] - (moment * wave).real()) / std::abs(moment)});
         }
       }
       errors.push_back(error);

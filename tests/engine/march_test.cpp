@@ -1,9 +1,10 @@
-#include <catch2/catch.hpp>
+#include "indicial/march.h"
+
 #include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "aero_test_models.h"
-#include "indicial/march.h"
 
 using namespace indicial;
 using namespace indicial::test;
@@ -54,16 +55,17 @@ TEST_CASE("in-vacuum frequencies solve det(K - w^2 M) = 0 and match SPEC 9", "[s
   CHECK(f.second_hz == Approx(std::sqrt(solver.eigenvalues()[1]) / (2 * kPi)).epsilon(1e-12));
 }
 
-TEST_CASE("without aerodynamics every blade oscillates at its own in-vacuum frequencies and "
-          "the RK4 error falls 16 times when the step halves",
-          "[march]") {
+TEST_CASE(
+    "without aerodynamics every blade oscillates at its own in-vacuum frequencies and "
+    "the RK4 error falls 16 times when the step halves",
+    "[march]") {
   const int blades = 3;
   const RotorAeroModel still = rotor_model(blades, still_air_model);
   const FlowConditions flow = reference_flow();
   for (bool mass_mistuned : {false, true}) {
     const auto properties = mistuned_blades(blades, 0.3, mass_mistuned);
-    const InitialConditions initial{{0.002, -0.001, 0.0005}, {0.01, 0.02, -0.03},
-                                    {0.1, 0.0, -0.3}, {0.0, 5.0, 1.0}};
+    const InitialConditions initial{
+        {0.002, -0.001, 0.0005}, {0.01, 0.02, -0.03}, {0.1, 0.0, -0.3}, {0.0, 5.0, 1.0}};
     double previous_error = 0.0;
     for (int steps : {200, 400, 800}) {
       MarchSettings settings;
@@ -78,9 +80,10 @@ TEST_CASE("without aerodynamics every blade oscillates at its own in-vacuum freq
         const double wa = std::sqrt(b.torsion_stiffness / b.inertia);
         for (std::size_t i = 0; i < result.t.size(); ++i) {
           const double t = result.t[i];
-          const double h = initial.h[n] * std::cos(wh * t) + initial.h_dot[n] / wh * std::sin(wh * t);
-          const double a = initial.alpha[n] * std::cos(wa * t) +
-                           initial.alpha_dot[n] / wa * std::sin(wa * t);
+          const double h =
+              initial.h[n] * std::cos(wh * t) + initial.h_dot[n] / wh * std::sin(wh * t);
+          const double a =
+              initial.alpha[n] * std::cos(wa * t) + initial.alpha_dot[n] / wa * std::sin(wa * t);
           error = std::max({error, std::abs(result.blades[n].h[i] - h) / 0.002,
                             std::abs(result.blades[n].alpha[i] - a) / 0.03});
           CHECK(result.blades[n].lift[i] == 0.0);
@@ -173,8 +176,7 @@ TEST_CASE("a tuned rotor started in one traveling wave stays in it", "[march]") 
   }
 }
 
-TEST_CASE("engine-order forcing on blade n is amplitude cos(2 pi f t - 2 pi EO n / B)",
-          "[march]") {
+TEST_CASE("engine-order forcing on blade n is amplitude cos(2 pi f t - 2 pi EO n / B)", "[march]") {
   // Without aerodynamics and torsion, from rest: m h_tt + K h = F cos(w t - phi_n) has
   // h = F / (K - m w^2) [cos(w t - phi) - cos(phi) cos(w0 t) - (w / w0) sin(phi) sin(w0 t)].
   const int blades = 4;
@@ -228,9 +230,9 @@ TEST_CASE("output_every decimates the record and always keeps the last step", "[
   settings.steps = 100;
   settings.end_time = 0.01;
   settings.output_every = 30;
-  const MarchResult result = march(std::vector<BladeProperties>(4, reference_blade()),
-                                   reference_flow(), model, {{0.002, 0, 0, 0}, {}, {}, {}},
-                                   settings);
+  const MarchResult result =
+      march(std::vector<BladeProperties>(4, reference_blade()), reference_flow(), model,
+            {{0.002, 0, 0, 0}, {}, {}, {}}, settings);
   REQUIRE(result.t.size() == 5);
   CHECK(result.t[1] == Approx(0.003));
   CHECK(result.t.back() == Approx(0.01));

@@ -1,12 +1,13 @@
-#include <catch2/catch.hpp>
+#include "indicial/stability.h"
+
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "aero_test_models.h"
 #include "indicial/damping.h"
 #include "indicial/march.h"
 #include "indicial/prescribed_motion.h"
-#include "indicial/stability.h"
 
 using namespace indicial;
 using namespace indicial::test;
@@ -52,12 +53,12 @@ TEST_CASE("the tuned rotor's modes per IBPA are the full rotor's modes with equa
     REQUIRE(ibpa.modes.size() == 2);
     for (const AeroelasticMode& mode : ibpa.modes) union_of_ibpas.push_back(mode.eigenvalue);
   }
-  const auto full = rotor_modes(std::vector<BladeProperties>(blades, blade), reference_flow(),
-                                model);
+  const auto full =
+      rotor_modes(std::vector<BladeProperties>(blades, blade), reference_flow(), model);
   REQUIRE(full.size() == union_of_ibpas.size());
   for (const AeroelasticMode& mode : full) {
-    const auto nearest = std::min_element(
-        union_of_ibpas.begin(), union_of_ibpas.end(), [&](Complex a, Complex b) {
+    const auto nearest =
+        std::min_element(union_of_ibpas.begin(), union_of_ibpas.end(), [&](Complex a, Complex b) {
           return std::abs(a - mode.eigenvalue) < std::abs(b - mode.eigenvalue);
         });
     CHECK(std::abs(*nearest - mode.eigenvalue) < 1e-9 * std::abs(mode.eigenvalue));
@@ -120,7 +121,7 @@ TEST_CASE("the aerodynamic work per cycle of harmonic motion has the sign of the
   const double w = 2 * kPi * 107.6;
   auto destabilised = [](double beta) {
     IbpaModel model = jones_model(beta);
-    model.lift_h.a[0] = -model.lift_h.a[0];           // negative bending damping
+    model.lift_h.a[0] = -model.lift_h.a[0];              // negative bending damping
     model.moment_alpha.a[3] = -model.moment_alpha.a[3];  // negative pitch damping
     return model;
   };
@@ -131,11 +132,11 @@ TEST_CASE("the aerodynamic work per cycle of harmonic motion has the sign of the
     for (int dof = 0; dof < 2; ++dof) {
       const double dt = 2 * kPi / w / 200, end = 0.1;
       const int samples = static_cast<int>(end / dt) + 1;
-      PrescribedMotion motion{dt, {std::vector<double>(samples, 0.0)},
-                              {std::vector<double>(samples, 0.0)}};
+      PrescribedMotion motion{
+          dt, {std::vector<double>(samples, 0.0)}, {std::vector<double>(samples, 0.0)}};
       for (int i = 0; i < samples; ++i) {
-        (dof == 0 ? motion.h : motion.alpha)[0][i] = (dof == 0 ? 0.002 : 0.03) *
-                                                     std::sin(w * i * dt);
+        (dof == 0 ? motion.h : motion.alpha)[0][i] =
+            (dof == 0 ? 0.002 : 0.03) * std::sin(w * i * dt);
       }
       const auto forces = prescribed_motion_forces(model, flow, motion, /*coupling=*/false);
       double work = 0.0;
@@ -145,9 +146,8 @@ TEST_CASE("the aerodynamic work per cycle of harmonic motion has the sign of the
         work += 0.5 * (force[i] + force[i + 1]) * (x[i + 1] - x[i]);
       }
       // Coupling off: one bending and one torsion mode, both of the model's sign of damping.
-      const bool damped_by_eigen = std::all_of(modes.begin(), modes.end(), [](const auto& m) {
-        return m.damping_ratio > 0.0;
-      });
+      const bool damped_by_eigen = std::all_of(modes.begin(), modes.end(),
+                                               [](const auto& m) { return m.damping_ratio > 0.0; });
       CHECK((work < 0.0) == stable);
       CHECK(damped_by_eigen == stable);
     }

@@ -10,15 +10,15 @@
 
 namespace indicial::testing {
 
-
 // Lift per unit normal velocity of the upstream flow, by N lumped vortices at the quarter points
 // of N panels with collocation at the three-quarter points. A row of equal vortices induces, per
 // unit circulation, Re[(1/2 d) cot(pi w / d)] upwards at distance w ahead along the chord line
 // (d = s (sin xi + i cos xi)), zero on average; the upstream flow differs from the vector mean
 // by Gamma cos(xi) / (2 s) normal to the chord.
 inline double steady_lift_slope(const Cascade& cascade, int panels) {
-  const std::complex<double> d = cascade.pitch_chord_ratio *
-                    std::complex<double>(std::sin(cascade.stagger), std::cos(cascade.stagger));
+  const std::complex<double> d =
+      cascade.pitch_chord_ratio *
+      std::complex<double>(std::sin(cascade.stagger), std::cos(cascade.stagger));
   Eigen::MatrixXd influence(panels, panels);
   for (int i = 0; i < panels; ++i) {
     const double x = (i + 0.75) / panels;
@@ -29,10 +29,8 @@ inline double steady_lift_slope(const Cascade& cascade, int panels) {
     }
   }
   influence.array() -= std::cos(cascade.stagger) / (2.0 * cascade.pitch_chord_ratio);
-  const Eigen::VectorXd circulation =
-      influence.partialPivLu().solve(Eigen::VectorXd::Ones(panels));
+  const Eigen::VectorXd circulation = influence.partialPivLu().solve(Eigen::VectorXd::Ones(panels));
   return circulation.sum();
 }
-
 
 }  // namespace indicial::testing

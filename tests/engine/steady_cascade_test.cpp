@@ -1,17 +1,17 @@
 // The quasi-steady limit against an independent steady solution (steady_cascade.h).
+#include "steady_cascade.h"
+
 #include <catch2/catch.hpp>
 
 #include "indicial/coefficients.h"
-#include "steady_cascade.h"
 
 using indicial::Cascade;
 using indicial::testing::steady_lift_slope;
 
-
 TEST_CASE("the k -> 0 limit at zero phase angle is the steady lift per upstream angle",
           "[coefficients]") {
-  for (const Cascade& cascade : {Cascade{0.5236, 1.0, 0.5}, Cascade{0.0, 0.7, 0.5},
-                                 Cascade{-0.9, 2.0, 0.5}}) {
+  for (const Cascade& cascade :
+       {Cascade{0.5236, 1.0, 0.5}, Cascade{0.0, 0.7, 0.5}, Cascade{-0.9, 2.0, 0.5}}) {
     const double coarse = steady_lift_slope(cascade, 400);
     const double fine = steady_lift_slope(cascade, 800);
     const double extrapolated = (4.0 * fine - coarse) / 3.0;  // second-order lattice

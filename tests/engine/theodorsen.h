@@ -26,7 +26,8 @@ inline UnsteadyCoefficients theodorsen_coefficients(double k, double elastic_axi
   const std::complex<double> c = theodorsen_function(k * b);
   UnsteadyCoefficients t;
   t.lift_h = -pi * b * b * j * k - 2.0 * pi * b * c;
-  t.lift_alpha = -pi * b * b * (j * k + b * a * k * k) - 2.0 * pi * b * c * (1.0 + j * b * (0.5 - a) * k);
+  t.lift_alpha =
+      -pi * b * b * (j * k + b * a * k * k) - 2.0 * pi * b * c * (1.0 + j * b * (0.5 - a) * k);
   t.moment_h = pi * b * b * b * a * j * k + 2.0 * pi * b * b * (a + 0.5) * c;
   t.moment_alpha = -pi * b * b * (b * (0.5 - a) * j * k - b * b * (0.125 + a * a) * k * k) +
                    2.0 * pi * b * b * (a + 0.5) * c * (1.0 + j * b * (0.5 - a) * k);
@@ -37,9 +38,9 @@ inline UnsteadyCoefficients theodorsen_coefficients(double k, double elastic_axi
 inline double relative_difference(const UnsteadyCoefficients& x, const UnsteadyCoefficients& y) {
   const double scale = std::max(std::max(std::abs(y.lift_h), std::abs(y.lift_alpha)),
                                 std::max(std::abs(y.moment_h), std::abs(y.moment_alpha)));
-  const double difference =
-      std::max(std::max(std::abs(x.lift_h - y.lift_h), std::abs(x.lift_alpha - y.lift_alpha)),
-               std::max(std::abs(x.moment_h - y.moment_h), std::abs(x.moment_alpha - y.moment_alpha)));
+  const double difference = std::max(
+      std::max(std::abs(x.lift_h - y.lift_h), std::abs(x.lift_alpha - y.lift_alpha)),
+      std::max(std::abs(x.moment_h - y.moment_h), std::abs(x.moment_alpha - y.moment_alpha)));
   return difference / scale;
 }
 

@@ -1,6 +1,7 @@
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "run_binary.h"
 
@@ -49,20 +50,28 @@ TEST_CASE("bad coefficient requests name the field, exit 2 and print nothing", "
     const char* expected;  // the pointer, or the message for a body that is not JSON
   };
   const Case cases[] = {
-      {R"({"cascade": {"stagger_deg": 90, "pitch_chord_ratio": 1}, "blades": 4})", "/cascade/stagger_deg"},
-      {R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": 0}, "blades": 4})", "/cascade/pitch_chord_ratio"},
-      {R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": -1}, "blades": 4})", "/cascade/pitch_chord_ratio"},
-      {R"({"cascade": {"stagger_deg": "0", "pitch_chord_ratio": 1}, "blades": 4})", "/cascade/stagger_deg"},
-      {R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": 1e999}, "blades": 4})", "/cascade/pitch_chord_ratio"},
+      {R"({"cascade": {"stagger_deg": 90, "pitch_chord_ratio": 1}, "blades": 4})",
+       "/cascade/stagger_deg"},
+      {R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": 0}, "blades": 4})",
+       "/cascade/pitch_chord_ratio"},
+      {R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": -1}, "blades": 4})",
+       "/cascade/pitch_chord_ratio"},
+      {R"({"cascade": {"stagger_deg": "0", "pitch_chord_ratio": 1}, "blades": 4})",
+       "/cascade/stagger_deg"},
+      {R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": 1e999}, "blades": 4})",
+       "/cascade/pitch_chord_ratio"},
       {R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": 1}, "blades": 0})", "/blades"},
       {R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": 1}, "blades": 2.5})", "/blades"},
       {R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": 1}, "blade": 4})", "/blade"},
       {R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": 1}})", "/blades"},
-      {R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": 1}, "ibpa_deg": [0, null]})", "/ibpa_deg/1"},
+      {R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": 1}, "ibpa_deg": [0, null]})",
+       "/ibpa_deg/1"},
       {R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": 1}, "blades": 4,
-           "reduced_frequencies": {"min": 1, "max": 0, "count": 3}})", "/reduced_frequencies/max"},
+           "reduced_frequencies": {"min": 1, "max": 0, "count": 3}})",
+       "/reduced_frequencies/max"},
       {R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": 1}, "blades": 4,
-           "options": {"terms": 1000}})", "/options/terms"},
+           "options": {"terms": 1000}})",
+       "/options/terms"},
       {R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": 1}, "blades": 4)", "not valid JSON"},
       {"", "(body): the request body is empty"},
   };
@@ -112,9 +121,11 @@ TEST_CASE("indicial march, stability and forces answer the shipped examples", "[
   const auto result = nlohmann::json::parse(march.out);
   CHECK(result["blades"].size() == 4);
   CHECK(result["timing"]["steps"] == 500);
-  CHECK(run_indicial("stability --input " + examples + "stability_reference.json", "").exit_code == 0);
+  CHECK(run_indicial("stability --input " + examples + "stability_reference.json", "").exit_code ==
+        0);
   CHECK(run_indicial("forces --input " + examples + "forces_harmonic.json", "").exit_code == 0);
-  const auto bad = run_indicial("march", R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": 1}})");
+  const auto bad =
+      run_indicial("march", R"({"cascade": {"stagger_deg": 0, "pitch_chord_ratio": 1}})");
   CHECK(bad.exit_code == 2);
   CHECK(bad.err.find("/blades") != std::string::npos);
 }

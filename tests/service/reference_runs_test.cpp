@@ -28,7 +28,8 @@ TEST_CASE("marched damping agrees with the eigenvalues within 0.5% at 500 steps 
     for (const auto& blade : (*result)["summary"]["blades"]) {
       const double marched = blade[bending ? "tau_h" : "tau_alpha"];
       const double eigen = blade[bending ? "tau_h_eigen" : "tau_alpha_eigen"];
-      const double first_order = blade[bending ? "tau_h_frequency_domain" : "tau_alpha_frequency_domain"];
+      const double first_order =
+          blade[bending ? "tau_h_frequency_domain" : "tau_alpha_frequency_domain"];
       INFO(name << " blade " << blade["blade"] << " marched " << marched << " eigen " << eigen
                 << " frequency domain " << first_order);
       CHECK(std::abs(marched - eigen) < 0.005 * eigen);
@@ -53,7 +54,8 @@ TEST_CASE("every shipped job example runs and keeps the blades bounded", "[refer
 
 TEST_CASE("the stability and forces examples answer with finite numbers", "[reference]") {
   const indicial::service::Limits limits;
-  const auto stability = indicial::service::run_stability(example("stability_reference"), limits, nullptr);
+  const auto stability =
+      indicial::service::run_stability(example("stability_reference"), limits, nullptr);
   CHECK(stability["tuned"].size() == 4);
   CHECK(stability["stable"] == true);
   const auto forces = indicial::service::run_forces(example("forces_harmonic"), limits, nullptr);

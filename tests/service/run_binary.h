@@ -1,13 +1,14 @@
 // Runs the indicial binary as a user would, capturing exit code, stdout and stderr.
 #pragma once
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace indicial::testing {
 
@@ -26,8 +27,8 @@ inline std::string slurp(const std::string& path) {
 
 // `indicial <arguments>` with `input` on stdin.
 inline ProcessResult run_indicial(const std::string& arguments, const std::string& input) {
-  const std::string base = "/tmp/indicial_test_" + std::to_string(::getpid()) + "_" +
-                           std::to_string(std::rand());
+  const std::string base =
+      "/tmp/indicial_test_" + std::to_string(::getpid()) + "_" + std::to_string(std::rand());
   { std::ofstream(base + ".in") << input; }
   const std::string command = std::string(INDICIAL_BINARY) + " " + arguments + " < " + base +
                               ".in > " + base + ".out 2> " + base + ".err";

@@ -213,8 +213,7 @@ TEST_CASE("get_or_compute_fit from 8 threads on one key stores one row, one body
   CHECK(store->get_or_compute_fit(fit_key("shared"), [] { return std::string("unused"); }).hit);
 }
 
-TEST_CASE("a failed fit computation stores nothing and the next call computes again",
-          "[store]") {
+TEST_CASE("a failed fit computation stores nothing and the next call computes again", "[store]") {
   TempDirectory directory;
   auto store = Store::open(directory.file("store.db"));
   const auto fail = []() -> std::string { throw std::runtime_error("fit did not converge"); };

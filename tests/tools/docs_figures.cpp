@@ -43,10 +43,10 @@ void fit_figures_and_table(const std::string& folder) {
   for (const auto& ibpa : fit["ibpas"]) {
     for (const char* name : {"C_Lh", "C_La", "C_Mh", "C_Ma"}) {
       const json& f = ibpa[name];
-      std::printf("| %.0f | %s | %.4f | %.4f | %.2e | %.2e | %.1f |\n", ibpa["ibpa_deg"].get<double>(),
-                  name, f["mu"][0].get<double>(), f["mu"][1].get<double>(),
-                  f["max_error"].get<double>(), f["rms_error"].get<double>(),
-                  f["condition_number"].get<double>());
+      std::printf("| %.0f | %s | %.4f | %.4f | %.2e | %.2e | %.1f |\n",
+                  ibpa["ibpa_deg"].get<double>(), name, f["mu"][0].get<double>(),
+                  f["mu"][1].get<double>(), f["max_error"].get<double>(),
+                  f["rms_error"].get<double>(), f["condition_number"].get<double>());
     }
   }
   std::printf("\n");
@@ -57,7 +57,8 @@ void damping_table() {
   std::printf("### Damping checks: decay time constants [s]\n\n");
   std::printf("Coupling off; marched (successive peaks) vs eigenvalues vs the first-order\n");
   std::printf("frequency-domain formula, blade 0.\n\n");
-  std::printf("| run | steps per 0.03 s | marched | eigenvalue | marched error | frequency domain |\n");
+  std::printf(
+      "| run | steps per 0.03 s | marched | eigenvalue | marched error | frequency domain |\n");
   std::printf("|---|---|---|---|---|---|\n");
   for (const char* name : {"damping_bending_ibpa0", "damping_bending_ibpa180",
                            "damping_torsion_ibpa0", "damping_torsion_ibpa180"}) {
@@ -65,15 +66,18 @@ void damping_table() {
     for (int steps : {100, 500, 1000, 4000}) {
       json request = example(name);
       request["time"]["steps"] = steps;
-      const json summary = (*service::run_job(request, limits, nullptr, nullptr))["summary"]["blades"][0];
+      const json summary =
+          (*service::run_job(request, limits, nullptr, nullptr))["summary"]["blades"][0];
       const json& marched = summary[bending ? "tau_h" : "tau_alpha"];
       const json& eigen = summary[bending ? "tau_h_eigen" : "tau_alpha_eigen"];
-      const double error = (marched.is_null() || eigen.is_null())
-                               ? NAN
-                               : (marched.get<double>() - eigen.get<double>()) / eigen.get<double>();
+      const double error =
+          (marched.is_null() || eigen.is_null())
+              ? NAN
+              : (marched.get<double>() - eigen.get<double>()) / eigen.get<double>();
       std::printf("| %s | %d | %s | %s | %+.3f%% | %s |\n", name, steps, number(marched).c_str(),
                   number(eigen).c_str(), 100.0 * error,
-                  number(summary[bending ? "tau_h_frequency_domain" : "tau_alpha_frequency_domain"]).c_str());
+                  number(summary[bending ? "tau_h_frequency_domain" : "tau_alpha_frequency_domain"])
+                      .c_str());
     }
   }
   std::printf("\n");
@@ -95,7 +99,8 @@ void damping_against_ibpa(const std::string& folder) {
   const indicial::BladeProperties blade{0.8640, 0.000462, 0.0, 394600.0, 211.0};
   indicial::CascadeFitSettings settings;
   settings.options.poles = 2;
-  service::SvgPlot plot("Aeroelastic damping against interblade phase angle (reference cascade)", 900, 320);
+  service::SvgPlot plot("Aeroelastic damping against interblade phase angle (reference cascade)",
+                        900, 320);
   auto& panel = plot.add_panel("Damping ratio of the two modes, 36-bladed rotor", {"IBPA", "deg"},
                                {"damping ratio", ""});
   std::vector<double> angle, lower, upper;

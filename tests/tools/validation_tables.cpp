@@ -22,7 +22,8 @@ UnsteadyCoefficients solve(const Cascade& cascade, double ibpa, double k, int te
 
 void convergence_table() {
   std::printf("### Convergence with the number of Galerkin terms N\n\n");
-  std::printf("max over C_Lh, C_La, C_Mh, C_Ma and k in {0, 0.9, 10} of |C_N - C_96| / max|C_96|\n\n");
+  std::printf(
+      "max over C_Lh, C_La, C_Mh, C_Ma and k in {0, 0.9, 10} of |C_N - C_96| / max|C_96|\n\n");
   std::printf("| cascade | beta | N=4 | N=8 | N=12 | N=16 | N=24 | N=32 | N=48 |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   const struct {
@@ -75,7 +76,8 @@ void theodorsen_table() {
 
 void quasi_steady_table() {
   std::printf("### Quasi-steady limit at beta = 0\n\n");
-  std::printf("C_Lh(k = 0) against a steady vortex lattice (400/800 panels, Richardson), per unit\n");
+  std::printf(
+      "C_Lh(k = 0) against a steady vortex lattice (400/800 panels, Richardson), per unit\n");
   std::printf("normal velocity of the upstream flow; isolated airfoil: -pi\n\n");
   std::printf("| stagger | s/c | engine C_Lh(0) | lattice | relative difference | C_Lh(1e-4) |\n");
   std::printf("|---|---|---|---|---|---|\n");

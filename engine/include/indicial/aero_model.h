@@ -47,11 +47,11 @@ void validate(const RotorAeroModel& model);
 // One exponential lag term of the realisation: y' = -decay_rate y + input, force += gain y.
 // The input is h' for a bending coefficient and alpha for a pitching one.
 struct LagChannel {
-  int ibpa = 0;            // index l of the phase angle
-  int force = 0;           // 0 lift, 1 moment
-  int dof = 0;             // 0 bending (input h'), 1 pitching (input alpha)
-  double decay_rate = 0;   // mu [U/c]
-  Complex gain;            // -a_i mu_i (bending) or a_i mu_i^2 (pitching)
+  int ibpa = 0;           // index l of the phase angle
+  int force = 0;          // 0 lift, 1 moment
+  int dof = 0;            // 0 bending (input h'), 1 pitching (input alpha)
+  double decay_rate = 0;  // mu [U/c]
+  Complex gain;           // -a_i mu_i (bending) or a_i mu_i^2 (pitching)
 };
 
 // The realisation of a rotor model for the phase angles l = 0..ibpa_count-1. Per IBPA the force

@@ -13,10 +13,10 @@
 namespace indicial {
 
 struct IndicialFunction {
-  Complex ramp;     // coefficient of r(s)
-  Complex step;     // coefficient of H(s)
-  Complex impulse;  // coefficient of delta(s)
-  std::vector<double> decay_rate;     // mu_i [U/c]
+  Complex ramp;                        // coefficient of r(s)
+  Complex step;                        // coefficient of H(s)
+  Complex impulse;                     // coefficient of delta(s)
+  std::vector<double> decay_rate;      // mu_i [U/c]
   std::vector<Complex> lag_amplitude;  // a_i
 
   // ramp s + step + sum_i a_i exp(-mu_i s), the part without the impulse, for s >= 0.

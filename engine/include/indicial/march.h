@@ -38,7 +38,7 @@ struct MarchSettings {
 
   int steps = 1000;        // RK4 steps over [0, end_time]
   double end_time = 0.03;  // [s]
-  bool coupling = true;    // C_La and C_Mh on; off drops lift due to pitch and moment due to bending
+  bool coupling = true;  // C_La and C_Mh on; off drops lift due to pitch and moment due to bending
   Convolution convolution = Convolution::recursive;
   std::optional<int> history_steps;  // direct only: steps of history summed; unbounded if empty
   int output_every = 1;              // record every n-th step (the last step is always recorded)
@@ -74,7 +74,7 @@ struct MarchResult {
   double march_seconds = 0.0;  // wall-clock time of the step loop
   int steps = 0;               // steps taken (fewer than requested when cancelled)
   bool cancelled = false;
-  int mass_iterations_max = 0;        // fixed-point iterations per stage (0: tuned mass, direct)
+  int mass_iterations_max = 0;  // fixed-point iterations per stage (0: tuned mass, direct)
   double mass_iterations_mean = 0.0;
 };
 

@@ -16,8 +16,8 @@
 namespace indicial {
 
 struct PrescribedMotion {
-  double time_step = 0.0;                 // [s]
-  std::vector<std::vector<double>> h;     // [blade][sample] [m]
+  double time_step = 0.0;                  // [s]
+  std::vector<std::vector<double>> h;      // [blade][sample] [m]
   std::vector<std::vector<double>> alpha;  // [blade][sample] [rad]
 };
 
