@@ -1,24 +1,32 @@
 // Times full coefficient tables: B IBPAs x 101 reduced frequencies on [-10, 10] (four coefficients
 // each), reference cascade of SPEC section 9, one thread. Prints the best of several repeats.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <vector>
+
+#include <time.h>
 
 #include "indicial/coefficients.h"
 
 namespace {
 
+double thread_cpu_milliseconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return now.tv_sec * 1e3 + now.tv_nsec * 1e-6;
+}
+
+// The best CPU time of `repeats` tables (CPU time, so that other load does not count).
 double best_milliseconds(int repeats, const indicial::Cascade& cascade, int blades,
                          const std::vector<double>& frequencies) {
   double best = 1e300;
   for (int r = 0; r < repeats; ++r) {
-    const auto start = std::chrono::steady_clock::now();
+    const double start = thread_cpu_milliseconds();
     const auto rows =
         indicial::coefficient_table(cascade, indicial::rotor_ibpas(blades), frequencies, 0);
-    const auto stop = std::chrono::steady_clock::now();
+    const double stop = thread_cpu_milliseconds();
     if (rows.empty()) return -1.0;
-    best = std::min(best, std::chrono::duration<double, std::milli>(stop - start).count());
+    best = std::min(best, stop - start);
   }
   return best;
 }
@@ -30,7 +38,7 @@ int main() {
   for (int i = 0; i < 101; ++i) frequencies.push_back(-10.0 + 0.2 * i);
   const indicial::Cascade reference{30.0 * indicial::kPi / 180.0, 1.0, 0.5};
   const indicial::Cascade tight{60.0 * indicial::kPi / 180.0, 0.5, 0.5};
-  std::printf("coefficient tables, 101 frequencies on [-10, 10], best of repeats\n");
+  std::printf("coefficient tables, 101 frequencies on [-10, 10], best CPU time of repeats\n");
   std::printf("  reference cascade (terms %d), B = 4:  %8.2f ms\n",
               indicial::default_galerkin_terms(reference),
               best_milliseconds(20, reference, 4, frequencies));
