@@ -590,4 +590,23 @@ bool HttpServer::is_running() const { return listener_ != nullptr && listener_->
 
 int HttpServer::port() const { return listener_ != nullptr ? listener_->port() : 0; }
 
+// ---------------------------------------------------------------------------------------------
+
+std::optional<int> http_get_status(const std::string& url, std::chrono::milliseconds timeout) {
+  constexpr std::string_view kScheme = "http://";
+  if (url.rfind(kScheme, 0) != 0) return std::nullopt;
+  const std::size_t path_start = url.find('/', kScheme.size());
+  const std::string path = path_start == std::string::npos ? "/" : url.substr(path_start);
+  httplib::Client client(url.substr(0, path_start));
+  if (!client.is_valid()) return std::nullopt;
+  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(timeout);
+  const auto microseconds = std::chrono::duration_cast<std::chrono::microseconds>(timeout - seconds);
+  client.set_connection_timeout(seconds.count(), microseconds.count());
+  client.set_read_timeout(seconds.count(), microseconds.count());
+  client.set_write_timeout(seconds.count(), microseconds.count());
+  const httplib::Result response = client.Get(path.c_str());
+  if (!response) return std::nullopt;
+  return response->status;
+}
+
 }  // namespace indicial::service

@@ -3,9 +3,11 @@
 // http_server.cpp is the only file that knows the HTTP library.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "http_types.h"
@@ -78,5 +80,9 @@ class HttpServer {
   std::unique_ptr<RouteTable> routes_;
   std::unique_ptr<Listener> listener_;
 };
+
+// Sends GET `url` ("http://host:port/path"); the response status, or nullopt when no response
+// came within `timeout` (refused, unreachable, not an http:// URL).
+std::optional<int> http_get_status(const std::string& url, std::chrono::milliseconds timeout);
 
 }  // namespace indicial::service

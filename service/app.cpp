@@ -1,0 +1,482 @@
+#include "app.h"
+
+#include <algorithm>
+#include <cctype>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "json_reader.h"
+#include "problem.h"
+
+namespace indicial::service {
+namespace {
+
+using Json = nlohmann::json;
+
+constexpr std::string_view kSchemaRefPrefix = "#/components/schemas/";
+constexpr int kDefaultPageSize = 20;
+constexpr int kMaxPageSize = 100;
+
+// The components/schemas name of the JSON body of `method` `pattern` in the OpenAPI document.
+std::string request_schema_name(const Json& openapi, const std::string& pattern,
+                                std::string method) {
+  std::transform(method.begin(), method.end(), method.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const Json& paths = openapi.at("paths");
+  const auto path = paths.find(pattern);
+  if (path != paths.end() && path->contains(method)) {
+    const Json& operation = path->at(method);
+    const std::string ref = operation.value(
+        Json::json_pointer("/requestBody/content/application~1json/schema/$ref"), "");
+    if (ref.rfind(kSchemaRefPrefix, 0) == 0) return ref.substr(kSchemaRefPrefix.size());
+  }
+  throw std::logic_error("the OpenAPI document names no JSON body schema for " + method + " " +
+                         pattern);
+}
+
+// Refuses a body nested deeper than `max_depth` arrays and objects, before it is parsed.
+void require_nesting_within(const std::string& body, int max_depth) {
+  int depth = 0;
+  bool in_string = false;
+  bool escaped = false;
+  for (const char c : body) {
+    if (in_string) {
+      in_string = escaped || c != '"';
+      escaped = !escaped && c == '\\';
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_depth) {
+        throw RequestError(400, "Nesting too deep",
+                           {{"", "arrays and objects are nested deeper than " +
+                                     std::to_string(max_depth) + " levels"}});
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
+HttpResponse with_header(HttpResponse response, const std::string& name,
+                         const std::string& value) {
+  response.headers.emplace(name, value);
+  return response;
+}
+
+// RFC 9110 section 13.1.2: If-None-Match holds "*" or a list of entity tags, compared weakly.
+bool matches_if_none_match(const HttpRequest& request, const std::string& etag) {
+  const std::optional<std::string> header = request.header("If-None-Match");
+  if (!header) return false;
+  const auto opaque = [](std::string_view tag) {
+    return tag.substr(0, 2) == "W/" ? tag.substr(2) : tag;
+  };
+  std::string_view list = *header;
+  while (!list.empty()) {
+    const std::size_t comma = list.find(',');
+    std::string_view tag = list.substr(0, comma);
+    const std::size_t first = tag.find_first_not_of(" \t");
+    tag = first == std::string_view::npos ? std::string_view() : tag.substr(first);
+    tag = tag.substr(0, tag.find_last_not_of(" \t") + 1);
+    if (tag == "*" || (!tag.empty() && opaque(tag) == opaque(etag))) return true;
+    list = comma == std::string_view::npos ? std::string_view() : list.substr(comma + 1);
+  }
+  return false;
+}
+
+// 200 with `body` and its ETag, or 304 when the client holds that representation already.
+HttpResponse conditional(const HttpRequest& request, const std::string& etag,
+                         const std::function<HttpResponse()>& representation) {
+  if (matches_if_none_match(request, etag)) {
+    HttpResponse not_modified;
+    not_modified.status = 304;
+    return with_header(std::move(not_modified), "ETag", etag);
+  }
+  return with_header(representation(), "ETag", etag);
+}
+
+HttpResponse svg_response(std::string svg) {
+  HttpResponse response;
+  response.content_type = "image/svg+xml";
+  response.body = std::move(svg);
+  return response;
+}
+
+struct PageRequest {
+  std::optional<std::string> cursor;
+  int limit = kDefaultPageSize;
+};
+
+// ?cursor=...&limit=N with 1 <= N <= 100.
+PageRequest page_request(const HttpRequest& request) {
+  PageRequest page;
+  page.cursor = request.query("cursor");
+  if (const std::optional<std::string> limit = request.query("limit")) {
+    const bool digits = !limit->empty() && limit->size() <= 3 &&
+                        std::all_of(limit->begin(), limit->end(),
+                                    [](unsigned char c) { return std::isdigit(c); });
+    page.limit = digits ? std::stoi(*limit) : 0;
+    if (page.limit < 1 || page.limit > kMaxPageSize) {
+      throw RequestError(422, "Invalid query",
+                         {{"", "query parameter limit must be an integer from 1 to " +
+                                   std::to_string(kMaxPageSize)}});
+    }
+  }
+  return page;
+}
+
+template <class Item, class ToJson>
+HttpResponse page_response(const Page<Item>& page, const ToJson& to_json) {
+  Json items = Json::array();
+  for (const Item& item : page.items) {
+    if (std::optional<Json> document = to_json(item)) items.push_back(std::move(*document));
+  }
+  return json_response(200, {{"items", std::move(items)},
+                             {"next_cursor", page.next_cursor.empty()
+                                                 ? Json(nullptr)
+                                                 : Json(page.next_cursor)}});
+}
+
+// A list page, or 422 for a cursor the list did not hand out.
+template <class Item, class ToJson>
+HttpResponse list_page(const HttpRequest& request,
+                       const std::function<Page<Item>(const PageRequest&)>& list,
+                       const ToJson& to_json) {
+  const PageRequest page = page_request(request);
+  try {
+    return page_response(list(page), to_json);
+  } catch (const InvalidCursor& error) {
+    throw RequestError(422, "Invalid query", {{"", error.what()}});
+  }
+}
+
+Json optional_text(const std::optional<std::string>& text) {
+  return text ? Json(*text) : Json(nullptr);
+}
+
+// The job resource (GET /v1/jobs/{id}).
+Json job_document(const Job& job) {
+  const std::string self = "/v1/jobs/" + job.id;
+  return {{"id", job.id},
+          {"status", to_string(job.status)},
+          {"progress", job.progress},
+          {"created", job.created},
+          {"started", optional_text(job.started)},
+          {"finished", optional_text(job.finished)},
+          {"error", optional_text(job.error)},
+          {"links", {{"self", self}, {"result", self + "/result"}, {"plot", self + "/plot.svg"}}}};
+}
+
+bool is_unfinished(JobStatus status) {
+  return status == JobStatus::kQueued || status == JobStatus::kRunning;
+}
+
+// A fit document as listed: its identity, geometry and settings without the fitted terms.
+Json fit_summary(const Json& fit, const std::string& created) {
+  Json summary = {{"id", fit.at("id")},
+                  {"created", created},
+                  {"cascade", fit.at("cascade")},
+                  {"ibpa_deg", fit.at("ibpa_deg")},
+                  {"fit", fit.at("fit")}};
+  if (fit.contains("blades")) summary["blades"] = fit.at("blades");
+  return summary;
+}
+
+// Counts POST /v1/fits answered from the cache ("hit") or computed ("miss").
+void count_fit_request(Metrics& metrics, const std::string& cache, double amount) {
+  metrics.increment_counter("indicial_fit_cache_requests_total",
+                            "POST /v1/fits answered from the cache (hit) or computed (miss).",
+                            {{"result", cache}}, amount);
+}
+
+HttpResponse not_found(const std::string& what) {
+  return problem_response(404, "There is no " + what + ".");
+}
+
+// Turns the RequestError of a rejected request into its problem response.
+HttpHandler answering_request_errors(HttpHandler handler) {
+  return [handler = std::move(handler)](const HttpRequest& request) {
+    try {
+      return handler(request);
+    } catch (const RequestError& error) {
+      return problem_response(error);
+    }
+  };
+}
+
+}  // namespace
+
+struct Application::FinishedResult {
+  std::optional<JobResult> result;
+  HttpResponse problem;  // when there is no result
+};
+
+Application::Application(AppOptions options, Operations operations,
+                         const SchemaValidator& schemas)
+    : options_(std::move(options)),
+      operations_(std::move(operations)),
+      schemas_(schemas),
+      store_(Store::open(options_.database, options_.store)),
+      server_([this] {
+        ServerOptions server = options_.server;
+        server.max_body_bytes = static_cast<std::size_t>(options_.limits.max_body_bytes);
+        return server;
+      }()) {
+  JobFunction march = [this](const Json& request, const JobProgress& progress) {
+    return operations_.job(request, options_.limits, store_.get(), progress);
+  };
+  runner_ = std::make_unique<JobRunner>(*store_, std::move(march), options_.runner);
+  for (const char* cache : {"hit", "miss"}) count_fit_request(server_.metrics(), cache, 0.0);
+  add_routes();
+}
+
+Application::~Application() { stop(); }
+
+int Application::start() {
+  runner_->start();
+  try {
+    server_.start();
+  } catch (...) {
+    runner_->stop();
+    throw;
+  }
+  running_ = true;
+  return server_.port();
+}
+
+void Application::stop() {
+  if (!running_) return;
+  server_.stop();
+  runner_->stop();
+  running_ = false;
+}
+
+void Application::add_document_route(const std::string& pattern,
+                                     std::function<HttpResponse(const Json&)> answer) {
+  const std::string schema = request_schema_name(schemas_.document(), pattern, "POST");
+  server_.add_route("POST", pattern,
+                    answering_request_errors([this, schema, answer](const HttpRequest& request) {
+                      return answer(read_document(request, schema));
+                    }));
+}
+
+Json Application::read_document(const HttpRequest& request, const std::string& schema) const {
+  const std::string type = request.content_type();
+  if (type != "application/json") {
+    throw RequestError(415, "Unsupported Media Type",
+                       {{"", "the body must be application/json" +
+                                 (type.empty() ? std::string(" (no Content-Type was sent)")
+                                               : ", not " + type)}});
+  }
+  if (static_cast<std::int64_t>(request.body.size()) > options_.limits.max_body_bytes) {
+    throw RequestError(413, "Content Too Large",
+                       {{"", "the body exceeds the limit of " +
+                                 std::to_string(options_.limits.max_body_bytes) + " bytes"}});
+  }
+  require_nesting_within(request.body, kMaxRequestNesting);
+  Json document = parse_request_body(request.body);
+  schemas_.require_valid(schema, document);
+  return document;
+}
+
+void Application::add_routes() {
+  const Limits& limits = options_.limits;
+  add_document_route("/v1/coefficients", [this, &limits](const Json& request) {
+    return json_response(200, operations_.coefficients(request, limits));
+  });
+  add_document_route("/v1/fits", [this](const Json& request) { return create_fit(request); });
+  add_document_route("/v1/jobs", [this](const Json& request) { return submit_job(request); });
+  add_document_route("/v1/stability", [this, &limits](const Json& request) {
+    return json_response(200, operations_.stability(request, limits, store_.get()));
+  });
+  add_document_route("/v1/forces", [this, &limits](const Json& request) {
+    return json_response(200, operations_.forces(request, limits, store_.get()));
+  });
+
+  const auto route = [this](const std::string& method, const std::string& pattern,
+                            HttpHandler handler) {
+    server_.add_route(method, pattern, answering_request_errors(std::move(handler)));
+  };
+  route("GET", "/v1/fits", [this](const HttpRequest& request) { return list_fits(request); });
+  route("GET", "/v1/fits/{id}", [this](const HttpRequest& request) { return get_fit(request); });
+  route("GET", "/v1/fits/{id}/plot.svg",
+        [this](const HttpRequest& request) { return get_fit_plot(request); });
+  route("GET", "/v1/jobs", [this](const HttpRequest& request) { return list_jobs(request); });
+  route("GET", "/v1/jobs/{id}", [this](const HttpRequest& request) { return get_job(request); });
+  route("DELETE", "/v1/jobs/{id}",
+        [this](const HttpRequest& request) { return cancel_job(request); });
+  route("GET", "/v1/jobs/{id}/result",
+        [this](const HttpRequest& request) { return get_job_result(request); });
+  route("GET", "/v1/jobs/{id}/plot.svg",
+        [this](const HttpRequest& request) { return get_job_plot(request); });
+  route("GET", "/v1/health", [this](const HttpRequest&) { return health(); });
+  route("GET", "/v1/limits", [&limits](const HttpRequest&) {
+    return json_response(200, {{"max_blades", limits.max_blades},
+                               {"max_steps", limits.max_steps},
+                               {"max_output_values", limits.max_output_values},
+                               {"max_body_bytes", limits.max_body_bytes},
+                               {"max_queued_jobs", limits.max_queued_jobs},
+                               {"max_frequencies", limits.max_frequencies}});
+  });
+  route("GET", "/v1/openapi.json",
+        [this](const HttpRequest&) { return json_response(200, schemas_.document()); });
+  route("GET", "/metrics", [this](const HttpRequest&) { return metrics(); });
+}
+
+// --- fits -----------------------------------------------------------------------------------
+
+HttpResponse Application::create_fit(const Json& request) {
+  const FitOutcome outcome = operations_.fit(request, options_.limits, store_.get());
+  const std::string cache = outcome.hit ? "hit" : "miss";
+  count_fit_request(server_.metrics(), cache, 1.0);
+  HttpResponse response = json_response(outcome.hit ? 200 : 201, outcome.document);
+  response.headers.emplace("X-Cache", cache);
+  response.headers.emplace("Location",
+                           "/v1/fits/" + outcome.document.at("id").get<std::string>());
+  return response;
+}
+
+HttpResponse Application::list_fits(const HttpRequest& request) const {
+  return list_page<FitSummary>(
+      request,
+      [this](const PageRequest& page) { return store_->list_fits(page.cursor, page.limit); },
+      [this](const FitSummary& summary) -> std::optional<Json> {
+        const std::optional<Json> fit = operations_.stored_fit(*store_, summary.id);
+        if (!fit) return std::nullopt;
+        return fit_summary(*fit, summary.created);
+      });
+}
+
+HttpResponse Application::get_fit(const HttpRequest& request) const {
+  const std::string id = request.path_param("id");
+  const std::optional<Json> fit = operations_.stored_fit(*store_, id);
+  if (!fit) return not_found("fit " + id);
+  HttpResponse response = json_response(200, *fit);
+  response.headers.emplace("X-Cache", "hit");
+  const std::string etag = strong_etag(response.body);
+  return conditional(request, etag, [&] { return response; });
+}
+
+HttpResponse Application::get_fit_plot(const HttpRequest& request) const {
+  const std::string id = request.path_param("id");
+  const std::optional<Json> fit = operations_.stored_fit(*store_, id);
+  if (!fit) return not_found("fit " + id);
+  return conditional(request, strong_etag("plot.svg " + fit->dump()),
+                     [&] { return svg_response(operations_.fit_plot(*fit)); });
+}
+
+// --- jobs -----------------------------------------------------------------------------------
+
+HttpResponse Application::submit_job(const Json& request) {
+  operations_.check_job(request, options_.limits, store_.get());
+  std::optional<Job> job;
+  {
+    std::lock_guard lock(submission_mutex_);
+    if (store_->count_jobs_with_status(JobStatus::kQueued) < options_.limits.max_queued_jobs) {
+      job = store_->create_job(new_job_id(), request.dump());
+    }
+  }
+  if (!job) {
+    return with_header(
+        problem_response(429, "The job queue is full (" +
+                                  std::to_string(options_.limits.max_queued_jobs) +
+                                  " jobs are waiting); try again later."),
+        "Retry-After", std::to_string(options_.retry_after_s));
+  }
+  runner_->notify();
+  HttpResponse response = json_response(202, job_document(*job));
+  return with_header(std::move(response), "Location", "/v1/jobs/" + job->id);
+}
+
+HttpResponse Application::list_jobs(const HttpRequest& request) const {
+  return list_page<Job>(
+      request,
+      [this](const PageRequest& page) { return store_->list_jobs(page.cursor, page.limit); },
+      [](const Job& job) -> std::optional<Json> { return job_document(job); });
+}
+
+HttpResponse Application::get_job(const HttpRequest& request) const {
+  const std::string id = request.path_param("id");
+  const std::optional<Job> job = store_->get_job(id);
+  if (!job) return not_found("job " + id);
+  HttpResponse response = json_response(200, job_document(*job));
+  if (is_unfinished(job->status)) {
+    response.headers.emplace("Retry-After", std::to_string(options_.retry_after_s));
+  }
+  return response;
+}
+
+Application::FinishedResult Application::finished_result(const std::string& job_id) const {
+  const std::optional<Job> job = store_->get_job(job_id);
+  if (!job) return {std::nullopt, not_found("job " + job_id)};
+  std::optional<JobResult> result =
+      job->status == JobStatus::kSucceeded ? store_->get_result(job_id) : std::nullopt;
+  if (result) return {std::move(result), {}};
+  std::string detail = "Job " + job_id + " is " + std::string(to_string(job->status));
+  detail += job->error ? " (" + *job->error + ")." : ".";
+  if (is_unfinished(job->status)) detail += " Poll the job and try again once it has succeeded.";
+  HttpResponse problem = problem_response(409, detail);
+  if (is_unfinished(job->status)) {
+    problem.headers.emplace("Retry-After", std::to_string(options_.retry_after_s));
+  }
+  return {std::nullopt, std::move(problem)};
+}
+
+HttpResponse Application::get_job_result(const HttpRequest& request) const {
+  FinishedResult finished = finished_result(request.path_param("id"));
+  if (!finished.result) return finished.problem;
+  return conditional(request, finished.result->etag, [&] {
+    HttpResponse response;
+    response.body = std::move(finished.result->body);
+    return response;
+  });
+}
+
+HttpResponse Application::get_job_plot(const HttpRequest& request) const {
+  const FinishedResult finished = finished_result(request.path_param("id"));
+  if (!finished.result) return finished.problem;
+  return conditional(request, strong_etag("plot.svg " + finished.result->etag), [&] {
+    return svg_response(operations_.job_plot(Json::parse(finished.result->body)));
+  });
+}
+
+HttpResponse Application::cancel_job(const HttpRequest& request) {
+  const std::string id = request.path_param("id");
+  const JobTransition transition = store_->cancel_job(id);
+  if (!transition.job) return not_found("job " + id);
+  if (!transition.changed) {
+    return problem_response(409, "Job " + id + " is " +
+                                     std::string(to_string(transition.job->status)) +
+                                     "; only queued or running jobs can be cancelled.");
+  }
+  runner_->cancel(id);
+  return json_response(200, job_document(*transition.job));
+}
+
+// --- operations -----------------------------------------------------------------------------
+
+HttpResponse Application::health() const {
+  bool reachable = false;
+  try {
+    reachable = store_->ping();
+  } catch (const std::exception&) {
+    reachable = false;
+  }
+  return json_response(reachable ? 200 : 503, {{"status", reachable ? "ok" : "degraded"},
+                                               {"database", reachable ? "ok" : "unavailable"},
+                                               {"version", INDICIAL_VERSION}});
+}
+
+HttpResponse Application::metrics() {
+  Metrics& metrics = server_.metrics();
+  metrics.set_gauge("indicial_jobs_queued", "Jobs waiting in the queue of the database.",
+                    static_cast<double>(store_->count_jobs_with_status(JobStatus::kQueued)));
+  metrics.set_gauge("indicial_jobs_running", "Jobs being marched by this process.",
+                    static_cast<double>(runner_->running_jobs()));
+  HttpResponse response;
+  response.content_type = "text/plain; version=0.0.4";
+  response.body = metrics.exposition();
+  return response;
+}
+
+}  // namespace indicial::service

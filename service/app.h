@@ -1,0 +1,102 @@
+// The service application: the store, the limits, the request schemas, the job runner and the
+// HTTP server, with every route of the API (docs/service.md) registered on it.
+//
+// Each request body must be application/json (else 415), well-formed JSON (400), nested at most
+// kMaxRequestNesting deep (400) and valid against the schema the OpenAPI document names for its
+// route (422, every offending field by pointer); only then is the operation called, which checks
+// the physics and throws RequestError in turn. Synchronous computations run on the HTTP threads;
+// jobs run on the runner's workers.
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "app_operations.h"
+#include "http_server.h"
+#include "job_runner.h"
+#include "schema_validator.h"
+#include "service_limits.h"
+#include "store.h"
+
+namespace indicial::service {
+
+// Deeper request bodies are refused before they are parsed: no request of the API nests beyond
+// a handful of levels, and validating or hashing a document recurses into it.
+inline constexpr int kMaxRequestNesting = 64;
+
+struct AppOptions {
+  std::string database = "var/indicial.db";  // the SQLite file of fits, jobs and results
+  StoreOptions store;
+  // Listener, threads and logs; max_body_bytes is replaced by limits.max_body_bytes.
+  ServerOptions server;
+  JobRunnerOptions runner;  // workers, polling; its log is where runner failures go
+  Limits limits;
+  int retry_after_s = 1;  // Retry-After (s) of a queued or running job and of a full queue
+};
+
+class Application {
+ public:
+  // Opens (creating or migrating) the database and registers the routes; nothing runs yet.
+  // `schemas` must outlive the application. Throws if the database cannot be opened or the
+  // options are invalid.
+  Application(AppOptions options, Operations operations, const SchemaValidator& schemas);
+  ~Application();  // stops
+  Application(const Application&) = delete;
+  Application& operator=(const Application&) = delete;
+
+  // Recovers jobs a dead process left running, starts the job runner and then the HTTP server;
+  // returns the bound port.
+  int start();
+  // Graceful stop: the HTTP server stops accepting and finishes its in-flight requests, then the
+  // runner stops its marches, which a later start() re-runs. No-op if not running.
+  void stop();
+
+  // Answers `request` as the server would, without a socket (no body size limit is applied
+  // there beyond the one of the route handlers).
+  HttpResponse handle(HttpRequest request) const { return server_.handle(std::move(request)); }
+
+  int port() const { return server_.port(); }
+  Store& store() { return *store_; }
+  JobRunner& runner() { return *runner_; }
+  HttpServer& server() { return server_; }
+  const Limits& limits() const { return options_.limits; }
+
+ private:
+  void add_routes();
+  // Adds a POST route whose JSON body is read and validated against the schema the OpenAPI
+  // document names for it before `answer` gets it.
+  void add_document_route(const std::string& pattern,
+                          std::function<HttpResponse(const nlohmann::json&)> answer);
+  nlohmann::json read_document(const HttpRequest& request, const std::string& schema) const;
+
+  HttpResponse create_fit(const nlohmann::json& request);
+  HttpResponse list_fits(const HttpRequest& request) const;
+  HttpResponse get_fit(const HttpRequest& request) const;
+  HttpResponse get_fit_plot(const HttpRequest& request) const;
+  HttpResponse submit_job(const nlohmann::json& request);
+  HttpResponse list_jobs(const HttpRequest& request) const;
+  HttpResponse get_job(const HttpRequest& request) const;
+  HttpResponse get_job_result(const HttpRequest& request) const;
+  HttpResponse get_job_plot(const HttpRequest& request) const;
+  HttpResponse cancel_job(const HttpRequest& request);
+  HttpResponse health() const;
+  HttpResponse metrics();
+
+  // The stored result of a succeeded job, or the 404/409 problem to answer instead.
+  struct FinishedResult;
+  FinishedResult finished_result(const std::string& job_id) const;
+
+  AppOptions options_;
+  Operations operations_;
+  const SchemaValidator& schemas_;
+  std::unique_ptr<Store> store_;
+  std::unique_ptr<JobRunner> runner_;
+  HttpServer server_;
+  std::mutex submission_mutex_;  // makes counting the queue and queueing one step
+  bool running_ = false;
+};
+
+}  // namespace indicial::service

@@ -1,0 +1,168 @@
+#include "job_runner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <stdexcept>
+
+#include "access_log.h"
+#include "canonical_json.h"
+
+namespace indicial::service {
+
+bool JobRunnerOptions::is_valid(std::string* error) const {
+  const auto fail = [&](const std::string& message) {
+    if (error != nullptr) *error = message;
+    return false;
+  };
+  if (workers < 1) return fail("workers must be at least 1");
+  if (poll_interval.count() < 1) return fail("poll_interval must be at least 1 ms");
+  if (progress_interval.count() < 0) return fail("progress_interval must not be negative");
+  if (max_attempts < 1) return fail("max_attempts must be at least 1");
+  return true;
+}
+
+std::string strong_etag(const std::string& representation) {
+  std::string tag(1, '"');
+  tag.append(sha256_hex(representation), 0, 32).push_back('"');
+  return tag;
+}
+
+JobRunner::JobRunner(Store& store, JobFunction march, JobRunnerOptions options)
+    : store_(store), march_(std::move(march)), options_(options) {
+  std::string error;
+  if (!options_.is_valid(&error)) throw std::invalid_argument("job runner options: " + error);
+}
+
+JobRunner::~JobRunner() { stop(); }
+
+RecoveryCounts JobRunner::start() {
+  std::lock_guard lock(mutex_);
+  if (!workers_.empty()) throw std::logic_error("the job runner is already running");
+  const RecoveryCounts recovered = store_.recover_after_restart(options_.max_attempts);
+  if (recovered.requeued > 0 || recovered.failed > 0) {
+    report("info", "jobs left running by a previous process: " + std::to_string(recovered.requeued) +
+           " queued again, " + std::to_string(recovered.failed) + " failed");
+  }
+  stopping_ = false;
+  for (std::size_t i = 0; i < options_.workers; ++i) workers_.emplace_back([this] { work(); });
+  return recovered;
+}
+
+void JobRunner::stop() {
+  std::vector<std::thread> workers;
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+    for (auto& [id, claim] : claims_) claim->cancelled = true;
+    workers.swap(workers_);
+  }
+  wake_.notify_all();
+  for (std::thread& worker : workers) worker.join();
+}
+
+void JobRunner::notify() {
+  {
+    std::lock_guard lock(mutex_);
+    ++submissions_;
+  }
+  wake_.notify_one();
+}
+
+bool JobRunner::cancel(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  const auto it = claims_.find(id);
+  if (it == claims_.end()) return false;
+  it->second->cancelled = true;
+  return true;
+}
+
+std::size_t JobRunner::running_jobs() const {
+  std::lock_guard lock(mutex_);
+  return claims_.size();
+}
+
+bool JobRunner::is_running() const {
+  std::lock_guard lock(mutex_);
+  return !workers_.empty();
+}
+
+void JobRunner::work() {
+  std::unique_lock lock(mutex_);
+  while (!stopping_) {
+    const std::uint64_t seen = submissions_;
+    lock.unlock();
+    std::optional<Job> job;
+    try {
+      job = store_.claim_next_queued();
+    } catch (const std::exception& error) {
+      report("error", std::string("cannot claim a queued job: ") + error.what());
+    }
+    if (job) march(*job);
+    lock.lock();
+    if (!job) {
+      wake_.wait_for(lock, options_.poll_interval,
+                     [&] { return stopping_ || submissions_ != seen; });
+    }
+  }
+}
+
+void JobRunner::march(const Job& job) {
+  const auto claim = std::make_shared<Claim>();
+  {
+    std::lock_guard lock(mutex_);
+    claim->cancelled = stopping_;
+    claims_[job.id] = claim;
+  }
+  try {
+    const std::optional<nlohmann::json> result =
+        march_(nlohmann::json::parse(job.request), progress_reporter(job.id, *claim));
+    if (result) {
+      const std::string body =
+          result->dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+      store_.finish_job(job.id, body, strong_etag(body));
+    }
+  } catch (const std::exception& error) {
+    try {
+      store_.fail_job(job.id, error.what());
+    } catch (const std::exception& store_error) {
+      report("error", "cannot record the failure of job " + job.id + ": " + store_error.what());
+    }
+  }
+  std::lock_guard lock(mutex_);
+  claims_.erase(job.id);
+}
+
+JobProgress JobRunner::progress_reporter(const std::string& id, const Claim& claim) {
+  using Clock = std::chrono::steady_clock;
+  // The first report is written at once, which also notices a cancellation that came between
+  // the claim and the start of the march.
+  auto last_write = std::make_shared<std::optional<Clock::time_point>>();
+  return [this, id, &claim, last_write](double progress) {
+    if (claim.cancelled) return false;
+    const Clock::time_point now = Clock::now();
+    if (std::isnan(progress) || (*last_write && now - **last_write < options_.progress_interval)) {
+      return true;
+    }
+    *last_write = now;
+    try {
+      return store_.update_progress(id, std::clamp(progress, 0.0, 1.0));
+    } catch (const std::exception& error) {
+      report("error", "cannot record the progress of job " + id + ": " + error.what());
+      return true;
+    }
+  };
+}
+
+void JobRunner::report(const std::string& level, const std::string& message) {
+  if (options_.log == nullptr) return;
+  const nlohmann::json line = {{"time", rfc3339_utc(std::chrono::system_clock::now())},
+                               {"level", level},
+                               {"component", "job_runner"},
+                               {"message", message}};
+  std::lock_guard lock(log_mutex_);
+  *options_.log << line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  options_.log->flush();
+}
+
+}  // namespace indicial::service

@@ -1,0 +1,109 @@
+// The job runner: a fixed pool of worker threads, apart from the HTTP threads, that claim
+// queued jobs from the store, march them with progress and cancellation, and store the result
+// or the reason they failed.
+//
+// Lifecycle of a job in the store: queued -> running (claimed, attempts + 1) -> succeeded
+// (result and ETag stored in the same transaction) | failed (reason) | cancelled (by DELETE).
+// A job is cancelled through the store (Store::cancel_job) and then cancel(id) here, which stops
+// a running march at its next progress report. On stop() a running march is stopped the same
+// way but its job stays 'running' in the store; the next start() (recover_after_restart) puts it
+// back in the queue, so that it is re-run, or fails it after max_attempts claims.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "operations.h"
+#include "store.h"
+
+namespace indicial::service {
+
+struct JobRunnerOptions {
+  std::size_t workers = 2;  // threads marching jobs at once
+  // How often an idle worker looks for jobs queued by another process; jobs submitted through
+  // notify() are claimed at once.
+  std::chrono::milliseconds poll_interval{200};
+  // Least time between two progress writes of one job to the store.
+  std::chrono::milliseconds progress_interval{100};
+  int max_attempts = 3;  // claims of one job before a restart fails it instead of re-running it
+  // Where failures of the store and startup recovery are reported (nullptr: nowhere); must
+  // outlive the runner.
+  std::ostream* log = &std::cerr;
+
+  // True if the options can be used; otherwise says in `error` what is wrong.
+  bool is_valid(std::string* error) const;
+};
+
+// Marches one job request; returns nullopt when `progress` returned false (cancelled).
+using JobFunction =
+    std::function<std::optional<nlohmann::json>(const nlohmann::json& request,
+                                                 const JobProgress& progress)>;
+
+// The strong entity tag of a representation: a quoted 128-bit prefix of its SHA-256.
+std::string strong_etag(const std::string& representation);
+
+class JobRunner {
+ public:
+  // Throws std::invalid_argument if `options` are not valid. `store` must outlive the runner.
+  JobRunner(Store& store, JobFunction march, JobRunnerOptions options = {});
+  ~JobRunner();  // stops the runner
+  JobRunner(const JobRunner&) = delete;
+  JobRunner& operator=(const JobRunner&) = delete;
+
+  // Requeues (or fails) jobs a dead process left running, then starts the workers.
+  // Throws std::logic_error if already running.
+  RecoveryCounts start();
+  // Stops claiming, asks running marches to stop (leaving their jobs 'running' for the next
+  // start to requeue), and joins the workers. No-op if not running.
+  void stop();
+
+  // A job was queued: wakes an idle worker.
+  void notify();
+  // Stops the march of job `id` if a worker of this runner is running it; true if one was.
+  bool cancel(const std::string& id);
+
+  std::size_t running_jobs() const;  // marches in progress in this runner
+  bool is_running() const;
+
+ private:
+  // What a worker knows about the job it marches.
+  struct Claim {
+    std::atomic<bool> cancelled{false};
+  };
+
+  void work();
+  void march(const Job& job);
+  // The progress callback of one march: writes at most every progress_interval, and says
+  // to stop once the job is cancelled here or is no longer running in the store.
+  JobProgress progress_reporter(const std::string& id, const Claim& claim);
+  // One JSON line on the log, like the access log's.
+  void report(const std::string& level, const std::string& message);
+
+  Store& store_;
+  JobFunction march_;
+  JobRunnerOptions options_;
+
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::uint64_t submissions_ = 0;  // notify() calls, so that no wake-up is lost
+  bool stopping_ = false;
+  std::map<std::string, std::shared_ptr<Claim>> claims_;  // by job id
+  std::vector<std::thread> workers_;
+  std::mutex log_mutex_;
+};
+
+}  // namespace indicial::service
