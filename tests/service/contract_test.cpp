@@ -1,0 +1,205 @@
+// The contract: every response of the running service, for every route and status the OpenAPI
+// document declares, has the declared media type and satisfies the declared schema.
+#include <catch2/catch.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <tuple>
+
+#include "app_fixture.h"
+
+using namespace indicial::service;
+using namespace indicial::service::testing;
+
+namespace {
+
+// (path pattern, lower-case method, status) as the OpenAPI document keys its responses.
+using Exchange = std::tuple<std::string, std::string, std::string>;
+
+std::string media_type(const std::string& content_type) {
+  return content_type.substr(0, content_type.find(';'));
+}
+
+class Contract {
+ public:
+  explicit Contract(const SchemaValidator& validator)
+      : validator_(validator), document_(validator.document()) {}
+
+  // Every exchange the document declares.
+  std::set<Exchange> declared() const {
+    std::set<Exchange> exchanges;
+    for (const auto& [path, operations] : document_.at("paths").items()) {
+      for (const auto& [method, operation] : operations.items()) {
+        if (!operation.contains("responses")) continue;
+        for (const auto& [status, unused] : operation.at("responses").items()) {
+          exchanges.emplace(path, method, status);
+        }
+      }
+    }
+    return exchanges;
+  }
+
+  // Checks `result` of `method` on route `pattern` against the declared response.
+  void check(const std::string& pattern, const std::string& method,
+             const httplib::Result& result) {
+    REQUIRE(result);
+    const std::string status = std::to_string(result->status);
+    INFO(method << " " << pattern << " -> " << status << ": " << result->body.substr(0, 300));
+    const Json& responses = document_.at("paths").at(pattern).at(method).at("responses");
+    REQUIRE(responses.contains(status));
+    const Json& response = resolve(responses.at(status));
+    covered_.emplace(pattern, method, status);
+    if (!response.contains("content")) {
+      CHECK(result->body.empty());
+      return;
+    }
+    const std::string type = media_type(result->get_header_value("Content-Type"));
+    REQUIRE(response.at("content").contains(type));
+    const Json& schema = response.at("content").at(type).at("schema");
+    if (!schema.contains("$ref")) return;  // a plain string (SVG, metrics) or any object
+    const std::string ref = schema.at("$ref");
+    const std::string name = ref.substr(ref.rfind('/') + 1);
+    const std::vector<FieldError> errors = validator_.validate(name, Json::parse(result->body));
+    std::ostringstream text;
+    for (const FieldError& error : errors) text << error.pointer << ": " << error.message << "\n";
+    INFO("violations of " << name << ":\n" << text.str());
+    CHECK(errors.empty());
+  }
+
+  const std::set<Exchange>& covered() const { return covered_; }
+
+ private:
+  const Json& resolve(const Json& response) const {
+    if (!response.contains("$ref")) return response;
+    const std::string ref = response.at("$ref");
+    return document_.at(Json::json_pointer(ref.substr(1)));
+  }
+
+  const SchemaValidator& validator_;
+  const Json& document_;
+  std::set<Exchange> covered_;
+};
+
+}  // namespace
+
+TEST_CASE("every declared response of the service satisfies its OpenAPI schema", "[contract]") {
+  RunningApp running([](AppOptions& options) {
+    options.limits.max_body_bytes = 16 * 1024;
+    options.limits.max_queued_jobs = 1;
+  });
+  Contract contract(SchemaValidator::published());
+  httplib::Client client = running.client();
+  std::string oversized(20 * 1024, ' ');
+  oversized.front() = '[';
+  oversized.back() = ']';
+  const auto post = [&](const std::string& path, const std::string& body,
+                        const std::string& type = "application/json") {
+    return client.Post(path.c_str(), body, type.c_str());
+  };
+  const auto get = [&](const std::string& path, const std::string& etag = "") {
+    return etag.empty() ? client.Get(path.c_str())
+                        : client.Get(path.c_str(), httplib::Headers{{"If-None-Match", etag}});
+  };
+  // The 400, 413, 415 and 422 answers of a POST route, and its 200 for `good`.
+  const auto check_document_route = [&](const std::string& path, const Json& good, int ok) {
+    const httplib::Result answer = post(path, good.dump());
+    REQUIRE(answer);
+    CHECK(answer->status == ok);
+    contract.check(path, "post", answer);
+    contract.check(path, "post", post(path, "{\"cascade\": "));
+    contract.check(path, "post", post(path, oversized));
+    contract.check(path, "post", post(path, good.dump(), "text/plain"));
+    contract.check(path, "post", post(path, "{\"cascade\": 1}"));
+  };
+  Json with_unknown_fit = stability_request();
+  with_unknown_fit["fit_id"] = "0123456789abcdef";
+
+  SECTION("the synchronous computations") {
+    check_document_route("/v1/coefficients", coefficients_request(), 200);
+    check_document_route("/v1/stability", stability_request(), 200);
+    contract.check("/v1/stability", "post", post("/v1/stability", with_unknown_fit.dump()));
+    check_document_route("/v1/forces", forces_request(), 200);
+    Json forces = forces_request();
+    forces["fit_id"] = "0123456789abcdef";
+    contract.check("/v1/forces", "post", post("/v1/forces", forces.dump()));
+  }
+
+  SECTION("fits") {
+    check_document_route("/v1/fits", fit_request(), 201);
+    const httplib::Result hit = post("/v1/fits", fit_request().dump());
+    contract.check("/v1/fits", "post", hit);
+    const std::string id = Json::parse(hit->body)["id"];
+    contract.check("/v1/fits", "get", get("/v1/fits?limit=1"));
+    contract.check("/v1/fits", "get", get("/v1/fits?limit=0"));
+    for (const char* suffix : {"", "/plot.svg"}) {
+      const std::string pattern = std::string("/v1/fits/{id}") + suffix;
+      const std::string path = "/v1/fits/" + id + suffix;
+      const httplib::Result fresh = get(path);
+      contract.check(pattern, "get", fresh);
+      contract.check(pattern, "get", get(path, fresh->get_header_value("ETag")));
+    }
+    contract.check("/v1/fits/{id}", "get", get("/v1/fits/none"));
+    contract.check("/v1/fits/{id}/plot.svg", "get", get("/v1/fits/none/plot.svg"));
+  }
+
+  SECTION("jobs") {
+    check_document_route("/v1/jobs", job_request(), 202);
+    Json job = job_request();
+    job.erase("fit");
+    job["fit_id"] = "0123456789abcdef";
+    contract.check("/v1/jobs", "post", post("/v1/jobs", job.dump()));
+    const std::string done =
+        Json::parse(get("/v1/jobs?limit=1")->body)["items"][0]["id"].get<std::string>();
+    wait_for_job(running.app, done, [](const Json& j) { return j["status"] == "succeeded"; });
+    contract.check("/v1/jobs", "get", get("/v1/jobs"));
+    contract.check("/v1/jobs", "get", get("/v1/jobs?cursor=nope"));
+    contract.check("/v1/jobs/{id}", "get", get("/v1/jobs/" + done));
+    for (const char* suffix : {"/result", "/plot.svg"}) {
+      const std::string pattern = std::string("/v1/jobs/{id}") + suffix;
+      const httplib::Result fresh = get("/v1/jobs/" + done + suffix);
+      contract.check(pattern, "get", fresh);
+      contract.check(pattern, "get",
+                     get("/v1/jobs/" + done + suffix, fresh->get_header_value("ETag")));
+      contract.check(pattern, "get", get(std::string("/v1/jobs/none") + suffix));
+    }
+    contract.check("/v1/jobs/{id}", "delete", client.Delete(("/v1/jobs/" + done).c_str()));
+    contract.check("/v1/jobs/{id}", "delete", client.Delete("/v1/jobs/none"));
+    contract.check("/v1/jobs/{id}", "get", get("/v1/jobs/none"));
+
+    running.march->hold = true;
+    const std::string running_id = Json::parse(post("/v1/jobs", job_request().dump())->body)["id"];
+    wait_for_job(running.app, running_id, [](const Json& j) { return j["status"] == "running"; });
+    contract.check("/v1/jobs/{id}", "get", get("/v1/jobs/" + running_id));
+    contract.check("/v1/jobs/{id}/result", "get", get("/v1/jobs/" + running_id + "/result"));
+    contract.check("/v1/jobs/{id}/plot.svg", "get", get("/v1/jobs/" + running_id + "/plot.svg"));
+    contract.check("/v1/jobs", "post", post("/v1/jobs", job_request().dump()));  // queued
+    const httplib::Result full = post("/v1/jobs", job_request().dump());
+    CHECK(full->status == 429);
+    contract.check("/v1/jobs", "post", full);
+    contract.check("/v1/jobs/{id}", "delete", client.Delete(("/v1/jobs/" + running_id).c_str()));
+  }
+
+  SECTION("operations") {
+    contract.check("/v1/health", "get", get("/v1/health"));
+    contract.check("/v1/limits", "get", get("/v1/limits"));
+    contract.check("/v1/openapi.json", "get", get("/v1/openapi.json"));
+    contract.check("/metrics", "get", get("/metrics"));
+  }
+
+  // Together, the sections answer every status the document declares.
+  static std::set<Exchange> covered;
+  covered.insert(contract.covered().begin(), contract.covered().end());
+  static int sections = 0;
+  if (++sections == 4) {
+    std::set<Exchange> missing;
+    for (const Exchange& exchange : contract.declared()) {
+      if (covered.count(exchange) == 0) missing.insert(exchange);
+    }
+    std::ostringstream text;
+    for (const auto& [path, method, status] : missing) {
+      text << method << " " << path << " " << status << "\n";
+    }
+    INFO("declared but never answered:\n" << text.str());
+    CHECK(missing.empty());
+  }
+}
