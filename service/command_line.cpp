@@ -13,6 +13,7 @@
 
 #include "json_reader.h"
 #include "operations.h"
+#include "serve_command.h"
 #include "service_limits.h"
 #include "store.h"
 
@@ -61,7 +62,9 @@ const std::map<std::string, DocumentCommand>& document_commands() {
 }
 
 void print_usage(std::ostream& out) {
-  out << "usage: indicial <command> [--input FILE] [--db PATH]\n"
+  out << "usage: indicial serve [--host H] [--port P] [--db PATH] [--threads N] [--workers N]\n"
+         "       indicial healthcheck [--url URL]\n"
+         "       indicial <command> [--input FILE] [--db PATH]\n"
          "commands (request JSON on stdin or --input, response JSON on stdout):\n";
   for (const auto& [name, unused] : document_commands()) out << "  " << name << "\n";
 }
@@ -99,6 +102,8 @@ int run_command_line(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   const std::string name = argv[1];
+  if (name == "serve") return run_serve(std::vector<std::string>(argv + 2, argv + argc));
+  if (name == "healthcheck") return run_healthcheck(std::vector<std::string>(argv + 2, argv + argc));
   const auto command = document_commands().find(name);
   if (command == document_commands().end()) {
     std::cerr << "indicial: unknown command '" << name << "'\n";
