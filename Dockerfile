@@ -32,14 +32,6 @@ RUN cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DINDICIAL_BUILD_TESTS=OFF \
 
 FROM debian:bookworm-slim
 
-ARG VERSION=0.1.0
-ARG REVISION=unknown
-LABEL org.opencontainers.image.title="indicial" \
-      org.opencontainers.image.description="Cascade aerodynamics of blade rows over HTTP" \
-      org.opencontainers.image.version="${VERSION}" \
-      org.opencontainers.image.revision="${REVISION}" \
-      org.opencontainers.image.base.name="docker.io/library/debian:bookworm-slim"
-
 # The shared libraries the binary links (cpp-httplib brings OpenSSL, zlib and brotli).
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
@@ -67,3 +59,12 @@ HEALTHCHECK --interval=30s --timeout=5s --start-period=10s --retries=3 \
 
 ENTRYPOINT ["/usr/local/bin/indicial"]
 CMD ["serve", "--host", "0.0.0.0", "--port", "8080", "--db", "/var/lib/indicial/indicial.db"]
+
+# Last, so that a new revision reuses every layer above.
+ARG VERSION=0.1.0
+ARG REVISION=unknown
+LABEL org.opencontainers.image.title="indicial" \
+      org.opencontainers.image.description="Cascade aerodynamics of blade rows over HTTP" \
+      org.opencontainers.image.version="${VERSION}" \
+      org.opencontainers.image.revision="${REVISION}" \
+      org.opencontainers.image.base.name="docker.io/library/debian:bookworm-slim"

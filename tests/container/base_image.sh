@@ -77,6 +77,25 @@ copy_apt_configuration() {
   done
 }
 
+# apt and dpkg set up as in Debian's official images: caches dropped after each install, no
+# translations, no services started by package scripts.
+container_tweaks() {
+  local rootfs=$1 clean
+  clean='rm -f /var/cache/apt/archives/*.deb /var/cache/apt/archives/partial/*.deb'
+  clean+=' /var/cache/apt/*.bin || true'
+  cat >"$rootfs/etc/apt/apt.conf.d/docker-clean" <<EOF
+DPkg::Post-Invoke { "$clean"; };
+APT::Update::Post-Invoke { "$clean"; };
+Dir::Cache::pkgcache "";
+Dir::Cache::srcpkgcache "";
+EOF
+  echo 'Apt::AutoRemove::SuggestsImportant "false";' \
+    >"$rootfs/etc/apt/apt.conf.d/docker-autoremove-suggests"
+  echo 'Acquire::Languages "none";' >"$rootfs/etc/apt/apt.conf.d/docker-no-languages"
+  printf '#!/bin/sh\nexit 101\n' >"$rootfs/usr/sbin/policy-rc.d"
+  chmod 0755 "$rootfs/usr/sbin/policy-rc.d"
+}
+
 # What debootstrap leaves behind that an image should not carry.
 clean_rootfs() {
   local rootfs=$1
@@ -129,6 +148,7 @@ main() {
     return 1
   fi
   copy_apt_configuration "$rootfs"
+  container_tweaks "$rootfs"
   clean_rootfs "$rootfs"
   import_rootfs "$rootfs" "$suite"
   slim_rootfs "$rootfs"

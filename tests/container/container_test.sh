@@ -115,7 +115,7 @@ s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'
 
 # request METHOD PATH [BODY_FILE]: the response body goes to $work/body; prints "STATUS TYPE".
 request() {
-  local arguments=(-sS -o "$work/body" -w '%{http_code} %{content_type}' -X "$1")
+  local arguments=(-sS --max-time 60 -o "$work/body" -w '%{http_code} %{content_type}' -X "$1")
   [ $# -ge 3 ] && arguments+=(-H 'Content-Type: application/json' --data-binary "@$3")
   curl "${arguments[@]}" "http://127.0.0.1:$port$2" 2>/dev/null || echo "000 none"
 }
@@ -146,7 +146,7 @@ start_container() {  # start_container NAME: runs the image on the test volume, 
   podman run -d --name "$name" -p "127.0.0.1:$port:8080" -v "$volume:/var/lib/indicial" \
     "$image" >/dev/null 2>>"$work/podman.log" || abort "podman run $name"
   deadline=$(($(now) + 60))
-  until curl -fsS -o /dev/null "http://127.0.0.1:$port/v1/health" 2>/dev/null; do
+  until curl -fsS --max-time 2 -o /dev/null "http://127.0.0.1:$port/v1/health" 2>/dev/null; do
     if [ "$(podman inspect -f '{{.State.Running}}' "$name" 2>/dev/null)" != true ]; then
       abort "$name exited before answering /v1/health"
     fi
@@ -248,9 +248,8 @@ main() {
   version=$(sed -n 's/^project(indicial VERSION \([0-9.]*\).*/\1/p' "$repository/CMakeLists.txt")
   log "podman build -t $image $repository"
   # Host networking for the build: apt inside it reaches the mirror exactly as the host does.
-  # Docker format keeps HEALTHCHECK (OCI has no field for it); --jobs 2 runs the runtime
-  # stage's apt while the build stage compiles.
-  if ! podman build --pull=never --format docker --network host --jobs 2 \
+  # Docker format keeps HEALTHCHECK (OCI has no field for it).
+  if ! podman build --pull=never --format docker --network host \
       --build-arg "BUILD_JOBS=${INDICIAL_BUILD_JOBS:-2}" --build-arg "VERSION=${version:-0.0.0}" \
       --build-arg "REVISION=$(git -C "$repository" rev-parse HEAD 2>/dev/null || echo unknown)" \
       -t "$image" "$repository" >"$work/build.log" 2>&1; then
