@@ -7,6 +7,8 @@
 #include <ostream>
 #include <string>
 
+#include "utc_time.h"
+
 namespace indicial::service {
 
 struct AccessRecord {
@@ -36,8 +38,5 @@ class AccessLog {
   std::ostream* out_;
   std::mutex mutex_;
 };
-
-// `time` as RFC 3339 UTC with milliseconds, e.g. "2024-05-01T12:00:00.123Z".
-std::string rfc3339_utc(std::chrono::system_clock::time_point time);
 
 }  // namespace indicial::service

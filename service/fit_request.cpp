@@ -6,6 +6,7 @@
 
 #include "coefficients_request.h"
 #include "indicial/coefficients.h"
+#include "utc_time.h"
 
 namespace indicial::service {
 namespace {
@@ -25,20 +26,6 @@ nlohmann::json fit_result_json(const RationalFit& fit) {
           {"max_error", fit.max_error},
           {"condition_number", fit.condition_number},
           {"meets_tolerance", fit.meets_tolerance}};
-}
-
-std::string utc_now() {
-  const auto now = std::chrono::system_clock::now();
-  const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
-  const auto millis =
-      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
-  std::tm utc{};
-  gmtime_r(&seconds, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &utc);
-  char result[40];
-  std::snprintf(result, sizeof result, "%s.%03dZ", text, static_cast<int>(millis));
-  return result;
 }
 
 RationalFit fit_from_json(const nlohmann::json& value, CoefficientForm form,

@@ -57,7 +57,7 @@ FitInsertion Store::insert_fit_if_absent(const FitKey& key, const std::string& b
       .bind_text(3, key.engine_version)
       .bind_text(4, key.request)
       .bind_text(5, body)
-      .bind_text(6, detail::utc_now())
+      .bind_text(6, utc_now())
       .run();
   const bool inserted = connection->changes() == 1;
   std::optional<StoredFit> stored = select_fit_by_key(*connection, key.cache_key);

@@ -86,7 +86,7 @@ Job Store::create_job(const std::string& id, const std::string& request) {
   std::optional<Job> job = first_job(connection->query(sql)
                                          .bind_text(1, id)
                                          .bind_text(2, request)
-                                         .bind_text(3, detail::utc_now()));
+                                         .bind_text(3, utc_now()));
   transaction.commit();
   return std::move(*job);
 }
@@ -124,7 +124,7 @@ std::optional<Job> Store::claim_next_queued() {
       kReturningJob;
   sqlite::ConnectionPool::Lease connection = pool_->acquire();
   sqlite::WriteTransaction transaction(*connection);
-  std::optional<Job> job = first_job(connection->query(sql).bind_text(1, detail::utc_now()));
+  std::optional<Job> job = first_job(connection->query(sql).bind_text(1, utc_now()));
   transaction.commit();
   return job;
 }
@@ -153,7 +153,7 @@ JobTransition Store::finish_job(const std::string& id, const std::string& result
   sqlite::ConnectionPool::Lease connection = pool_->acquire();
   sqlite::WriteTransaction transaction(*connection);
   JobTransition transition = compare_and_set(
-      *connection, id, connection->query(sql).bind_text(1, id).bind_text(2, detail::utc_now()));
+      *connection, id, connection->query(sql).bind_text(1, id).bind_text(2, utc_now()));
   if (transition.changed) {
     connection->query("INSERT INTO results (job_id, body, etag) VALUES (?1, ?2, ?3)")
         .bind_text(1, id)
@@ -174,7 +174,7 @@ JobTransition Store::fail_job(const std::string& id, const std::string& reason) 
   sqlite::WriteTransaction transaction(*connection);
   JobTransition transition = compare_and_set(
       *connection, id,
-      connection->query(sql).bind_text(1, id).bind_text(2, reason).bind_text(3, detail::utc_now()));
+      connection->query(sql).bind_text(1, id).bind_text(2, reason).bind_text(3, utc_now()));
   transaction.commit();
   return transition;
 }
@@ -187,7 +187,7 @@ JobTransition Store::cancel_job(const std::string& id) {
   sqlite::ConnectionPool::Lease connection = pool_->acquire();
   sqlite::WriteTransaction transaction(*connection);
   JobTransition transition = compare_and_set(
-      *connection, id, connection->query(sql).bind_text(1, id).bind_text(2, detail::utc_now()));
+      *connection, id, connection->query(sql).bind_text(1, id).bind_text(2, utc_now()));
   transaction.commit();
   return transition;
 }
@@ -211,7 +211,7 @@ RecoveryCounts Store::recover_after_restart(int max_attempts) {
           "error = 'interrupted ' || attempts || ' times by a service restart' "
           "WHERE status = 'running' AND attempts >= ?1")
       .bind_integer(1, max_attempts)
-      .bind_text(2, detail::utc_now())
+      .bind_text(2, utc_now())
       .run();
   counts.failed = connection->changes();
   connection

@@ -10,14 +10,12 @@
 
 #include "sqlite_connection.h"
 #include "store.h"
+#include "utc_time.h"
 
 namespace indicial::service::detail {
 
 // The schema's history: migration i takes the database from version i to version i + 1.
 const std::vector<std::string>& store_migrations();
-
-// The current time as ISO-8601 UTC with milliseconds, e.g. 2026-01-31T12:00:00.000Z.
-std::string utc_now();
 
 // Newest-first lists are ordered by a per-table sequence number. A cursor names the list it
 // belongs to (one letter) and the sequence number of the last row handed out.
