@@ -58,8 +58,7 @@ void require_nesting_within(const std::string& body, int max_depth) {
   }
 }
 
-HttpResponse with_header(HttpResponse response, const std::string& name,
-                         const std::string& value) {
+HttpResponse with_header(HttpResponse response, const std::string& name, const std::string& value) {
   response.headers.emplace(name, value);
   return response;
 }
@@ -112,9 +111,9 @@ PageRequest page_request(const HttpRequest& request) {
   PageRequest page;
   page.cursor = request.query("cursor");
   if (const std::optional<std::string> limit = request.query("limit")) {
-    const bool digits = !limit->empty() && limit->size() <= 3 &&
-                        std::all_of(limit->begin(), limit->end(),
-                                    [](unsigned char c) { return std::isdigit(c); });
+    const bool digits =
+        !limit->empty() && limit->size() <= 3 &&
+        std::all_of(limit->begin(), limit->end(), [](unsigned char c) { return std::isdigit(c); });
     page.limit = digits ? std::stoi(*limit) : 0;
     if (page.limit < 1 || page.limit > kMaxPageSize) {
       throw RequestError(422, "Invalid query",
@@ -131,10 +130,9 @@ HttpResponse page_response(const Page<Item>& page, const ToJson& to_json) {
   for (const Item& item : page.items) {
     if (std::optional<Json> document = to_json(item)) items.push_back(std::move(*document));
   }
-  return json_response(200, {{"items", std::move(items)},
-                             {"next_cursor", page.next_cursor.empty()
-                                                 ? Json(nullptr)
-                                                 : Json(page.next_cursor)}});
+  return json_response(
+      200, {{"items", std::move(items)},
+            {"next_cursor", page.next_cursor.empty() ? Json(nullptr) : Json(page.next_cursor)}});
 }
 
 // A list page, or 422 for a cursor the list did not hand out.
@@ -211,8 +209,7 @@ struct Application::FinishedResult {
   HttpResponse problem;  // when there is no result
 };
 
-Application::Application(AppOptions options, Operations operations,
-                         const SchemaValidator& schemas)
+Application::Application(AppOptions options, Operations operations, const SchemaValidator& schemas)
     : options_(std::move(options)),
       operations_(std::move(operations)),
       schemas_(schemas),
@@ -263,10 +260,10 @@ void Application::add_document_route(const std::string& pattern,
 Json Application::read_document(const HttpRequest& request, const std::string& schema) const {
   const std::string type = request.content_type();
   if (type != "application/json") {
-    throw RequestError(415, "Unsupported Media Type",
-                       {{"", "the body must be application/json" +
-                                 (type.empty() ? std::string(" (no Content-Type was sent)")
-                                               : ", not " + type)}});
+    throw RequestError(
+        415, "Unsupported Media Type",
+        {{"", "the body must be application/json" +
+                  (type.empty() ? std::string(" (no Content-Type was sent)") : ", not " + type)}});
   }
   if (static_cast<std::int64_t>(request.body.size()) > options_.limits.max_body_bytes) {
     throw RequestError(413, "Content Too Large",
@@ -331,8 +328,7 @@ HttpResponse Application::create_fit(const Json& request) {
   count_fit_request(server_.metrics(), cache, 1.0);
   HttpResponse response = json_response(outcome.hit ? 200 : 201, outcome.document);
   response.headers.emplace("X-Cache", cache);
-  response.headers.emplace("Location",
-                           "/v1/fits/" + outcome.document.at("id").get<std::string>());
+  response.headers.emplace("Location", "/v1/fits/" + outcome.document.at("id").get<std::string>());
   return response;
 }
 
@@ -377,11 +373,10 @@ HttpResponse Application::submit_job(const Json& request) {
     }
   }
   if (!job) {
-    return with_header(
-        problem_response(429, "The job queue is full (" +
-                                  std::to_string(options_.limits.max_queued_jobs) +
-                                  " jobs are waiting); try again later."),
-        "Retry-After", std::to_string(options_.retry_after_s));
+    return with_header(problem_response(429, "The job queue is full (" +
+                                                 std::to_string(options_.limits.max_queued_jobs) +
+                                                 " jobs are waiting); try again later."),
+                       "Retry-After", std::to_string(options_.retry_after_s));
   }
   runner_->notify();
   HttpResponse response = json_response(202, job_document(*job));

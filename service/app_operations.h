@@ -30,8 +30,8 @@ struct Operations {
   // POST /v1/jobs: throws RequestError unless the job request can be queued.
   std::function<void(const Document& request, const Limits& limits, Store* store)> check_job;
   // A job's march; nullopt when `progress` asked it to stop.
-  std::function<std::optional<Document>(const Document& request, const Limits& limits,
-                                        Store* store, const JobProgress& progress)>
+  std::function<std::optional<Document>(const Document& request, const Limits& limits, Store* store,
+                                        const JobProgress& progress)>
       job;
   // GET /v1/jobs/{id}/plot.svg and GET /v1/fits/{id}/plot.svg.
   std::function<std::string(const Document& result)> job_plot;

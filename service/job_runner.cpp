@@ -41,8 +41,9 @@ RecoveryCounts JobRunner::start() {
   if (!workers_.empty()) throw std::logic_error("the job runner is already running");
   const RecoveryCounts recovered = store_.recover_after_restart(options_.max_attempts);
   if (recovered.requeued > 0 || recovered.failed > 0) {
-    report("info", "jobs left running by a previous process: " + std::to_string(recovered.requeued) +
-           " queued again, " + std::to_string(recovered.failed) + " failed");
+    report("info",
+           "jobs left running by a previous process: " + std::to_string(recovered.requeued) +
+               " queued again, " + std::to_string(recovered.failed) + " failed");
   }
   stopping_ = false;
   for (std::size_t i = 0; i < options_.workers; ++i) workers_.emplace_back([this] { work(); });

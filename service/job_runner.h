@@ -49,9 +49,8 @@ struct JobRunnerOptions {
 };
 
 // Marches one job request; returns nullopt when `progress` returned false (cancelled).
-using JobFunction =
-    std::function<std::optional<nlohmann::json>(const nlohmann::json& request,
-                                                 const JobProgress& progress)>;
+using JobFunction = std::function<std::optional<nlohmann::json>(const nlohmann::json& request,
+                                                                const JobProgress& progress)>;
 
 // The strong entity tag of a representation: a quoted 128-bit prefix of its SHA-256.
 std::string strong_etag(const std::string& representation);

@@ -34,8 +34,7 @@ std::optional<std::map<std::string, std::string>> parse_flags(
   for (std::size_t i = 0; i < args.size(); i += 2) {
     const bool is_known = std::find(known.begin(), known.end(), args[i]) != known.end();
     if (!is_known || i + 1 >= args.size()) {
-      std::cerr << "indicial " << command << ": unknown or incomplete option '" << args[i]
-                << "'\n";
+      std::cerr << "indicial " << command << ": unknown or incomplete option '" << args[i] << "'\n";
       return std::nullopt;
     }
     flags[args[i]] = args[i + 1];

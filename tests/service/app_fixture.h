@@ -31,7 +31,7 @@ struct FakeMarch {
   std::atomic<bool> fail{false};  // throw a RequestError instead of marching
   std::atomic<int> started{0};
   std::atomic<int> completed{0};
-  std::atomic<int> stopped{0};  // marches that ended because progress said to stop
+  std::atomic<int> stopped{0};                 // marches that ended because progress said to stop
   std::atomic<std::int64_t> stopped_at_ns{0};  // steady clock when the last one stopped
 };
 
@@ -59,10 +59,14 @@ inline Json ibpas_of(const Json& request) {
 inline Json complex_number(double re, double im) { return {{"re", re}, {"im", im}}; }
 
 inline Json fake_fit_result(const std::string& form) {
-  return {{"form", form},           {"poles", 1},
-          {"mu", {0.3}},            {"a", {complex_number(1, 0), complex_number(0.5, 0)}},
-          {"rms_error", 1e-4},      {"max_error", 2e-4},
-          {"condition_number", 10}, {"meets_tolerance", true}};
+  return {{"form", form},
+          {"poles", 1},
+          {"mu", {0.3}},
+          {"a", {complex_number(1, 0), complex_number(0.5, 0)}},
+          {"rms_error", 1e-4},
+          {"max_error", 2e-4},
+          {"condition_number", 10},
+          {"meets_tolerance", true}};
 }
 
 // The stored fit body (everything but "cache") of a fit request.
@@ -213,8 +217,8 @@ inline Operations fake_operations(std::shared_ptr<FakeMarch> march) {
            std::to_string(result.at("t").size()) + " times --></svg>";
   };
   operations.fit_plot = [](const Json& fit) {
-    return "<svg xmlns=\"http://www.w3.org/2000/svg\"><!-- fit " +
-           fit.at("id").get<std::string>() + " --></svg>";
+    return "<svg xmlns=\"http://www.w3.org/2000/svg\"><!-- fit " + fit.at("id").get<std::string>() +
+           " --></svg>";
   };
   return operations;
 }
@@ -293,10 +297,9 @@ inline HttpResponse call(const Application& app, const std::string& method,
     while (!rest.empty()) {
       const std::string_view pair = rest.substr(0, rest.find('&'));
       const std::size_t equals = pair.find('=');
-      request.query_params.emplace(std::string(pair.substr(0, equals)),
-                                   equals == std::string_view::npos
-                                       ? std::string()
-                                       : std::string(pair.substr(equals + 1)));
+      request.query_params.emplace(
+          std::string(pair.substr(0, equals)),
+          equals == std::string_view::npos ? std::string() : std::string(pair.substr(equals + 1)));
       rest.remove_prefix(std::min(rest.size(), pair.size() + 1));
     }
   }
@@ -367,11 +370,12 @@ inline Json stability_request() {
 }
 
 inline Json forces_request() {
-  return {{"cascade", cascade_json()},
-          {"blades", 2},
-          {"flow", flow_json()},
-          {"motion",
-           {{"time_step", 1e-3}, {"h", {{0.0, 0.001}, {0.0, 0.0}}}, {"alpha_deg", {{0, 1}, {0, 0}}}}}};
+  return {
+      {"cascade", cascade_json()},
+      {"blades", 2},
+      {"flow", flow_json()},
+      {"motion",
+       {{"time_step", 1e-3}, {"h", {{0.0, 0.001}, {0.0, 0.0}}}, {"alpha_deg", {{0, 1}, {0, 0}}}}}};
 }
 
 }  // namespace indicial::service::testing

@@ -40,8 +40,7 @@ TEST_CASE("POST /v1/coefficients answers the operation's document with 200", "[a
   CHECK(body_of(response)["rows"].size() == 4);
 }
 
-TEST_CASE("a fit is created with 201 and Location, then served from the cache with 200",
-          "[app]") {
+TEST_CASE("a fit is created with 201 and Location, then served from the cache with 200", "[app]") {
   RunningApp running;
   const HttpResponse created = call(running.app, "POST", "/v1/fits", fit_request().dump());
   REQUIRE(created.status == 201);
@@ -63,8 +62,7 @@ TEST_CASE("a fit is created with 201 and Location, then served from the cache wi
 
 TEST_CASE("a stored fit carries a strong ETag that If-None-Match turns into 304", "[app]") {
   RunningApp running;
-  const std::string id =
-      body_of(call(running.app, "POST", "/v1/fits", fit_request().dump()))["id"];
+  const std::string id = body_of(call(running.app, "POST", "/v1/fits", fit_request().dump()))["id"];
 
   const HttpResponse fit = call(running.app, "GET", "/v1/fits/" + id);
   REQUIRE(fit.status == 200);
@@ -109,8 +107,8 @@ TEST_CASE("the pages of GET /v1/fits list every stored fit once, newest first", 
   std::string cursor;
   int pages = 0;
   do {
-    const HttpResponse page = call(running.app, "GET",
-                                   "/v1/fits?limit=3" + (cursor.empty() ? "" : "&cursor=" + cursor));
+    const HttpResponse page =
+        call(running.app, "GET", "/v1/fits?limit=3" + (cursor.empty() ? "" : "&cursor=" + cursor));
     REQUIRE(page.status == 200);
     const Json document = body_of(page);
     for (const Json& item : document["items"]) {
@@ -149,9 +147,8 @@ TEST_CASE("a job is accepted with 202 and Location, and its result is served wit
   CHECK(job["links"]["result"] == "/v1/jobs/" + id + "/result");
   CHECK(job["links"]["plot"] == "/v1/jobs/" + id + "/plot.svg");
 
-  const Json done = wait_for_job(running.app, id, [](const Json& j) {
-    return has_status(j, "succeeded");
-  });
+  const Json done =
+      wait_for_job(running.app, id, [](const Json& j) { return has_status(j, "succeeded"); });
   REQUIRE(done["status"] == "succeeded");
   CHECK(done["progress"] == 1.0);
   CHECK(done["error"].is_null());
@@ -171,8 +168,7 @@ TEST_CASE("a job is accepted with 202 and Location, and its result is served wit
   CHECK(plot.content_type == "image/svg+xml");
   const std::string plot_etag = header(plot, "ETag");
   CHECK_FALSE(plot_etag.empty());
-  CHECK(call(running.app, "GET", "/v1/jobs/" + id + "/plot.svg", "",
-             {{"If-None-Match", plot_etag}})
+  CHECK(call(running.app, "GET", "/v1/jobs/" + id + "/plot.svg", "", {{"If-None-Match", plot_etag}})
             .status == 304);
 
   const HttpResponse finished_delete = call(running.app, "DELETE", "/v1/jobs/" + id);
@@ -258,8 +254,8 @@ TEST_CASE("GET /v1/jobs pages every job once, newest first", "[app]") {
   std::vector<std::string> listed;
   std::string cursor;
   for (int page = 0; page < 10; ++page) {
-    const Json document = body_of(call(
-        running.app, "GET", "/v1/jobs?limit=2" + (cursor.empty() ? "" : "&cursor=" + cursor)));
+    const Json document = body_of(
+        call(running.app, "GET", "/v1/jobs?limit=2" + (cursor.empty() ? "" : "&cursor=" + cursor)));
     for (const Json& job : document["items"]) listed.push_back(job["id"]);
     if (document["next_cursor"].is_null()) break;
     cursor = document["next_cursor"];
@@ -308,7 +304,8 @@ TEST_CASE("the operations routes report health, limits, the OpenAPI document and
   RunningApp running([](AppOptions& options) { options.limits.max_steps = 1234; });
   const HttpResponse health = call(running.app, "GET", "/v1/health");
   CHECK(health.status == 200);
-  CHECK(body_of(health) == Json{{"status", "ok"}, {"database", "ok"}, {"version", INDICIAL_VERSION}});
+  CHECK(body_of(health) ==
+        Json{{"status", "ok"}, {"database", "ok"}, {"version", INDICIAL_VERSION}});
   CHECK(body_of(call(running.app, "GET", "/v1/limits"))["max_steps"] == 1234);
   CHECK(body_of(call(running.app, "GET", "/v1/openapi.json")) ==
         SchemaValidator::published().document());
@@ -361,4 +358,16 @@ TEST_CASE("over HTTP: 404, 405 with Allow, 415 and 413 are problem documents", "
   CHECK(fit->status == 201);
   CHECK(fit->get_header_value("X-Cache") == "miss");
   CHECK(fit->get_header_value("Location").rfind("/v1/fits/", 0) == 0);
+}
+
+TEST_CASE("http_get_status gives the status of a GET, or nothing when nobody answers", "[app]") {
+  RunningApp running;
+  const std::string base = "http://127.0.0.1:" + std::to_string(running.port);
+  CHECK(http_get_status(base + "/v1/health", std::chrono::seconds(2)) == 200);
+  CHECK(http_get_status(base + "/v1/nothing", std::chrono::seconds(2)) == 404);
+  CHECK(http_get_status(base, std::chrono::seconds(2)) == 404);
+  CHECK_FALSE(http_get_status("https://127.0.0.1:1/v1/health", std::chrono::seconds(1)));
+  CHECK_FALSE(http_get_status("127.0.0.1/v1/health", std::chrono::seconds(1)));
+  running.app.stop();
+  CHECK_FALSE(http_get_status(base + "/v1/health", std::chrono::milliseconds(500)));
 }

@@ -40,8 +40,7 @@ class Contract {
   }
 
   // Checks `result` of `method` on route `pattern` against the declared response.
-  void check(const std::string& pattern, const std::string& method,
-             const httplib::Result& result) {
+  void check(const std::string& pattern, const std::string& method, const httplib::Result& result) {
     REQUIRE(result);
     const std::string status = std::to_string(result->status);
     INFO(method << " " << pattern << " -> " << status << ": " << result->body.substr(0, 300));

@@ -77,8 +77,7 @@ TEST_CASE("runner options are checked", "[runner]") {
   CHECK_THROWS_AS(JobRunner(*store, echo_march(), options), std::invalid_argument);
 }
 
-TEST_CASE("workers claim queued jobs in order and store each result with its ETag",
-          "[runner]") {
+TEST_CASE("workers claim queued jobs in order and store each result with its ETag", "[runner]") {
   TemporaryFolder folder;
   auto store = Store::open((folder.path() / "jobs.db").string());
   std::vector<std::string> ids;
@@ -232,8 +231,7 @@ TEST_CASE("a job left running by a dead process is re-run when the application s
   auto march = std::make_shared<FakeMarch>();
   Application app(test_options(path), fake_operations(march), SchemaValidator::published());
   app.start();
-  const Json job =
-      wait_for_job(app, id, [](const Json& j) { return j["status"] == "succeeded"; });
+  const Json job = wait_for_job(app, id, [](const Json& j) { return j["status"] == "succeeded"; });
   CHECK(job["status"] == "succeeded");
   CHECK(march->completed == 1);
   CHECK(app.store().get_job(id)->attempts == 2);
@@ -256,8 +254,7 @@ TEST_CASE("a job interrupted by max_attempts restarts fails with the reason", "[
   CHECK(job.error->find("restart") != std::string::npos);
 }
 
-TEST_CASE("concurrent submissions over HTTP each queue one job and every job runs",
-          "[runner]") {
+TEST_CASE("concurrent submissions over HTTP each queue one job and every job runs", "[runner]") {
   RunningApp running([](AppOptions& options) { options.runner.workers = 2; });
   constexpr int kClients = 8;
   constexpr int kJobsEach = 5;
@@ -292,7 +289,8 @@ TEST_CASE("a DELETE over HTTP stops a running march within 100 ms", "[runner]") 
   RunningApp running;
   running.march->hold = true;
   httplib::Client client = running.client();
-  const httplib::Result accepted = client.Post("/v1/jobs", job_request().dump(), "application/json");
+  const httplib::Result accepted =
+      client.Post("/v1/jobs", job_request().dump(), "application/json");
   REQUIRE(accepted);
   const std::string id = Json::parse(accepted->body)["id"];
   wait_for_job(running.app, id, [](const Json& j) { return j["status"] == "running"; });
