@@ -600,7 +600,8 @@ std::optional<int> http_get_status(const std::string& url, std::chrono::millisec
   httplib::Client client(url.substr(0, path_start));
   if (!client.is_valid()) return std::nullopt;
   const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(timeout);
-  const auto microseconds = std::chrono::duration_cast<std::chrono::microseconds>(timeout - seconds);
+  const auto microseconds =
+      std::chrono::duration_cast<std::chrono::microseconds>(timeout - seconds);
   client.set_connection_timeout(seconds.count(), microseconds.count());
   client.set_read_timeout(seconds.count(), microseconds.count());
   client.set_write_timeout(seconds.count(), microseconds.count());
