@@ -333,8 +333,11 @@ class HttpServer::Listener {
     server_.set_write_timeout(options_.write_timeout_s, 0);
     server_.set_payload_max_length(options_.max_body_bytes);
     server_.set_tcp_nodelay(true);  // responses are written in two parts: no Nagle delay
+    // SO_REUSEADDR only: the library's default SO_REUSEPORT would let a second service bind the
+    // same port and share its connections (and, on one database, re-queue its running jobs).
     server_.set_socket_options([this](socket_t sock) {
-      httplib::default_socket_options(sock);
+      int yes = 1;
+      setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
       listening_socket_ = sock;
     });
 
