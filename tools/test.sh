@@ -8,3 +8,4 @@ rm -rf build
 tools/build.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)"
 tests/clients/run_client_tests.sh
+bash tests/container/container_test.sh
