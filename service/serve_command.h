@@ -9,8 +9,9 @@ namespace indicial::service {
 // `indicial serve [--host HOST] [--port PORT] [--db PATH] [--threads N] [--workers N]` (the
 // arguments after "serve"): serves the API until SIGTERM or SIGINT, then stops gracefully.
 // Defaults come from INDICIAL_HOST, INDICIAL_PORT and INDICIAL_DB, else 127.0.0.1, 8080 and
-// var/indicial.db; limits from the environment (Limits::from_environment); the OpenAPI document
-// from $INDICIAL_SCHEMA_DIR/openapi.json, else the source tree's. Exit codes: 0 after a graceful
+// var/indicial.db; 64 HTTP threads (connections served at once) and 2 job workers; limits from
+// the environment (Limits::from_environment); the OpenAPI document from
+// $INDICIAL_SCHEMA_DIR/openapi.json, else the source tree's. Exit codes: 0 after a graceful
 // stop, 2 bad usage or environment, 1 when the service cannot start.
 int run_serve(const std::vector<std::string>& args);
 

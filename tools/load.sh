@@ -72,11 +72,11 @@ run_phase() {
 }
 
 rss_kb >"$scratch/rss_before.txt"
-run_phase coefficients --body "$scratch/coefficients.json" --connections 64 \
+run_phase coefficients --body "$scratch/coefficients_request.json" --connections 64 \
   --seconds "$LOAD_SECONDS"
-run_phase jobs --body "$scratch/job.json" --connections 16 --batch 8 --pause-ms 50 \
+run_phase jobs --body "$scratch/job_request.json" --connections 16 --batch 8 --pause-ms 50 \
   --seconds "$JOB_SECONDS"
-run_phase slowloris --body "$scratch/coefficients.json" --connections 4 --pause-ms 50 \
+run_phase slowloris --body "$scratch/coefficients_request.json" --connections 4 --pause-ms 50 \
   --slow 8 --trickle-ms 1000 --seconds "$SLOWLORIS_SECONDS"
 
 if "$server_binary" healthcheck --url "$url"; then

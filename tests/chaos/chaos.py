@@ -32,6 +32,7 @@ import sys
 import tempfile
 import threading
 import time
+import urllib.parse
 
 EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "clients" / "examples"
 GEOMETRIES = [{"stagger_deg": stagger, "pitch_chord_ratio": pitch, "elastic_axis": axis}
@@ -259,20 +260,38 @@ def inject_faults(server, kills, rng, ledger):
     return faults
 
 
+def list_jobs(server):
+    """Every job the service stores (GET /v1/jobs, all pages)."""
+    jobs, cursor = [], None
+    while True:
+        query = "?limit=100" + (f"&cursor={urllib.parse.quote(cursor)}" if cursor else "")
+        status, _, page = request(server, "GET", "/v1/jobs" + query)
+        if status != 200:
+            raise RuntimeError(f"GET /v1/jobs answered {status}")
+        jobs += page["items"]
+        cursor = page["next_cursor"]
+        if not cursor:
+            return jobs
+
+
 def drain(server, ledger):
-    """Waits up to DRAIN_GRACE_S for every acknowledged job to finish; their last documents."""
+    """Waits up to DRAIN_GRACE_S for every stored job to finish, the acknowledged ones and those
+    whose 202 was lost with the server. Returns ({id: last document} of the acknowledged jobs,
+    every stored job)."""
     deadline = time.monotonic() + DRAIN_GRACE_S
     last = {}
-    while time.monotonic() < deadline:
+    while True:
         last.update(follow_jobs(server, ledger))
-        if ledger.outstanding_jobs() == 0:
+        stored = list_jobs(server)
+        unfinished = [job for job in stored if job["status"] not in TERMINAL]
+        if (ledger.outstanding_jobs() == 0 and not unfinished) or time.monotonic() > deadline:
             break
         time.sleep(0.2)
     for job_id in ledger.jobs:
         if job_id not in last:
             status, _, document = request(server, "GET", f"/v1/jobs/{job_id}")
             last[job_id] = document if status == 200 else {"status": f"HTTP {status}"}
-    return last
+    return last, stored
 
 
 def offline_march(binary, job, folder, number):
@@ -303,6 +322,8 @@ def check_results(server, ledger, binary, folder, outcomes):
                    for n, ids in enumerate(distinct.values())}
         for future in concurrent.futures.as_completed(futures):
             reference = future.result()
+            if not reference.get("t") or not reference.get("blades"):
+                ledger.fail("an offline march returned no time history")
             for job_id in futures[future]:
                 for field in ("t", "blades", "summary"):
                     if served[job_id].get(field) != reference.get(field):
@@ -363,7 +384,15 @@ def main():
             worker.join()
     workload_s = time.monotonic() - began
 
-    outcomes = drain(server, ledger)
+    outcomes, stored = drain(server, ledger)
+    stored_ids = {job["id"] for job in stored}
+    stuck = [job for job in stored if job["status"] not in TERMINAL]
+    for job in stuck:
+        ledger.fail(f"stored job {job['id']} still {job['status']} after the grace period")
+    for job_id in ledger.jobs:
+        if job_id not in stored_ids:
+            ledger.fail(f"acknowledged job {job_id} is missing from GET /v1/jobs")
+    unacknowledged = len(stored_ids - set(ledger.jobs))
     states = {}
     for job_id, document in outcomes.items():
         states[document.get("status")] = states.get(document.get("status"), 0) + 1
@@ -380,13 +409,18 @@ def main():
     check = integrity(database)
     if check != "ok":
         ledger.fail(f"PRAGMA integrity_check: {check}")
-    recovery = [line for line in (folder / "server.log").read_text(errors="replace").splitlines()
-                if "recover" in line.lower() or "requeue" in line.lower()]
+    log_lines = (folder / "server.log").read_text(errors="replace").splitlines()
+    recovery = [line for line in log_lines if "left running by a previous process" in line]
+    for line in log_lines:
+        if '"level":"error"' in line:
+            ledger.fail(f"the server logged an error: {line[:300]}")
 
     print(f"chaos: workload {workload_s:.1f} s, {len(faults)} SIGKILLs, {server.starts} starts")
     print("chaos: requests: " + ", ".join(f"{k} {v}" for k, v in sorted(ledger.counts.items())))
     print(f"chaos: {len(ledger.jobs)} jobs acknowledged (202): "
           + ", ".join(f"{k} {v}" for k, v in sorted(states.items())))
+    print(f"chaos: {len(stored)} jobs stored, {unacknowledged} of them submitted while the "
+          f"server died (no 202); {len(stuck)} left queued or running")
     for reason in reasons:
         print(f"chaos:   failed with reason: {reason}")
     print(f"chaos: {compared} results compared with {offline_runs} offline marches (t, blades, "
