@@ -50,6 +50,7 @@ nlohmann::json Tally::report(const std::string& phase, int connections, double s
 std::unique_ptr<httplib::Client> connect(const std::string& url) {
   auto client = std::make_unique<httplib::Client>(url);
   client->set_keep_alive(true);
+  client->set_tcp_nodelay(true);  // a request is written in two parts: no Nagle delay
   client->set_connection_timeout(10, 0);
   client->set_read_timeout(60, 0);
   client->set_write_timeout(10, 0);
