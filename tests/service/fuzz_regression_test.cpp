@@ -48,7 +48,9 @@ TEST_CASE("128 levels of nesting parse and have a canonical form and key", "[fuz
 
 TEST_CASE("brackets inside strings do not count as nesting", "[fuzz]") {
   const std::string brackets(1000, '[');
-  CHECK(parse_request_body("{\"a\":\"" + brackets + "\"}")["a"] == brackets);
+  const std::string parsed =
+      parse_request_body("{\"a\":\"" + brackets + "\"}")["a"].get<std::string>();
+  CHECK(parsed == brackets);
 }
 
 }  // namespace
