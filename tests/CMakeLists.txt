@@ -28,3 +28,6 @@ target_link_libraries(validation_tables PRIVATE indicial_engine)
 add_executable(docs_figures tools/docs_figures.cpp)
 target_link_libraries(docs_figures PRIVATE indicial_service)
 target_compile_definitions(docs_figures PRIVATE INDICIAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The load test's HTTP driver (tools/load.sh).
+add_subdirectory(load)
