@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Everything on a fresh machine: install dependencies, build from scratch, run every test.
-#   tools/test.sh          unit, integration, contract, client and container tests
+# Everything on a fresh machine: install dependencies, build from scratch, run every test:
+# unit, integration and contract tests (ctest), the Python client against a live service, load
+# and chaos tests on loopback, the container image, sanitizer builds and bounded fuzzing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install-deps.sh
@@ -8,4 +9,8 @@ rm -rf build
 tools/build.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)"
 tests/clients/run_client_tests.sh
+LOAD_SECONDS="${LOAD_SECONDS:-20}" SLOWLORIS_SECONDS="${SLOWLORIS_SECONDS:-12}" tools/load.sh
+tools/chaos.sh
 bash tests/container/container_test.sh
+tools/sanitize.sh all
+tools/fuzz.sh "${FUZZ_SECONDS:-30}"
