@@ -4,7 +4,8 @@
 #   2. 16 connections submit 200-step jobs in batches of 8, poll them and fetch their results
 #      for JOB_SECONDS (default LOAD_SECONDS / 2); a full queue answers 429, counted apart;
 #   3. 8 slowloris connections trickle request heads one byte a second for SLOWLORIS_SECONDS
-#      (default 20) while 4 clients keep asking for coefficients.
+#      (default 20, or LOAD_SECONDS when shorter, at least 5) while 4 clients keep asking for
+#      coefficients.
 # Prints throughput, latency percentiles, errors and the server's RSS before, during and after;
 # exits non-zero when a request failed, the service is unhealthy afterwards, the slowloris
 # phase held normal requests up, or the server did not stop cleanly on SIGTERM.
@@ -14,11 +15,15 @@ cd "$(dirname "$0")/.."
 
 LOAD_SECONDS=${LOAD_SECONDS:-30}
 JOB_SECONDS=${JOB_SECONDS:-$(( (LOAD_SECONDS + 1) / 2 ))}
-SLOWLORIS_SECONDS=${SLOWLORIS_SECONDS:-20}
+default_slowloris=$(( LOAD_SECONDS < 5 ? 5 : LOAD_SECONDS < 20 ? LOAD_SECONDS : 20 ))
+SLOWLORIS_SECONDS=${SLOWLORIS_SECONDS:-$default_slowloris}
 server_binary=build/service/indicial
 load_client=build/tests/load/load_client
 for program in "$server_binary" "$load_client"; do
-  [[ -x $program ]] || { echo "load: $program is missing; build first (tools/build.sh)" >&2; exit 2; }
+  if [[ ! -x $program ]]; then
+    echo "load: $program is missing; build first (tools/build.sh)" >&2
+    exit 2
+  fi
 done
 
 scratch=$(mktemp -d)
@@ -47,6 +52,7 @@ stop_sampler() {
 python3 tests/load/make_bodies.py "$scratch"
 threads=()
 [[ -n ${SERVE_THREADS:-} ]] && threads=(--threads "$SERVE_THREADS")
+: >"$scratch/server.log"  # exists before the background server opens it
 "$server_binary" serve --host 127.0.0.1 --port 0 --db "$scratch/load.db" "${threads[@]}" \
   2>"$scratch/server.log" &
 server_pid=$!
@@ -56,7 +62,11 @@ for _ in $(seq 100); do
   [[ -n $port ]] && break
   sleep 0.1
 done
-[[ -n $port ]] || { echo "load: the server did not start" >&2; cat "$scratch/server.log" >&2; exit 1; }
+if [[ -z $port ]]; then
+  echo "load: the server did not start" >&2
+  cat "$scratch/server.log" >&2
+  exit 1
+fi
 url=http://127.0.0.1:$port
 echo "load: $(head -1 "$scratch/server.log")"
 

@@ -368,7 +368,8 @@ def main():
     server.start()
     began = time.monotonic()
     stop = threading.Event()
-    workers = [threading.Thread(target=submit_fits, args=(server, ledger, random.Random(rng.random()), stop))
+    workers = [threading.Thread(target=submit_fits,
+                                args=(server, ledger, random.Random(rng.random()), stop))
                for _ in range(2)]
     workers += [threading.Thread(target=submit_jobs,
                                  args=(server, ledger, random.Random(rng.random()), stop, base_job))
@@ -400,7 +401,8 @@ def main():
             ledger.fail(f"acknowledged job {job_id} ended {document.get('status')}")
         elif document["status"] == "failed" and not document.get("error"):
             ledger.fail(f"job {job_id} failed without a reason")
-    reasons = sorted({doc.get("error") for doc in outcomes.values() if doc.get("status") == "failed"})
+    reasons = sorted({document.get("error") for document in outcomes.values()
+                      if document.get("status") == "failed"})
     compared, offline_runs = check_results(server, ledger, binary, folder, outcomes)
     check_fits(server, ledger)
     exit_status = server.stop()

@@ -17,9 +17,9 @@ using Clock = std::chrono::steady_clock;
 constexpr std::chrono::seconds kDrainTime{120};
 
 struct JobFigures {
-  Tally submissions;             // POST /v1/jobs
-  Tally follow_ups;              // GET /v1/jobs/{id}, /result and the conditional /result
-  LatencyRecord turnaround;      // from the 202 to the poll that saw the job succeeded
+  Tally submissions;         // POST /v1/jobs
+  Tally follow_ups;          // GET /v1/jobs/{id}, /result and the conditional /result
+  LatencyRecord turnaround;  // from the 202 to the poll that saw the job succeeded
   std::int64_t succeeded = 0;
 
   void merge(const JobFigures& other) {
@@ -50,8 +50,7 @@ bool has_status(const httplib::Result& result, int status) {
 
 // POSTs a job; its id when accepted (202 with a Location naming it). A 429 is honoured by
 // waiting its Retry-After.
-std::optional<std::string> submit(httplib::Client& client, const std::string& body,
-                                  Tally& tally) {
+std::optional<std::string> submit(httplib::Client& client, const std::string& body, Tally& tally) {
   const httplib::Result result = timed(tally, 202, "POST /v1/jobs", [&] {
     return client.Post("/v1/jobs", body, "application/json");
   });
@@ -77,15 +76,16 @@ void fetch_result(httplib::Client& client, const std::string& id, Tally& tally) 
     tally.error("GET /v1/jobs/{id}/result: no ETag");
     return;
   }
-  timed(tally, 304, "GET /v1/jobs/{id}/result If-None-Match",
-        [&] { return client.Get(path.c_str(), {{"If-None-Match", etag}}); });
+  timed(tally, 304, "GET /v1/jobs/{id}/result If-None-Match", [&] {
+    return client.Get(path.c_str(), {{"If-None-Match", etag}});
+  });
 }
 
 // Polls one job once; true when it has finished (whatever the outcome).
 bool poll(httplib::Client& client, const PendingJob& job, JobFigures& figures) {
   const std::string path = "/v1/jobs/" + job.id;
-  const httplib::Result result = timed(figures.follow_ups, 200, "GET /v1/jobs/{id}",
-                                       [&] { return client.Get(path.c_str()); });
+  const httplib::Result result =
+      timed(figures.follow_ups, 200, "GET /v1/jobs/{id}", [&] { return client.Get(path.c_str()); });
   if (!has_status(result, 200)) return true;  // an error, counted once
   const nlohmann::json document = nlohmann::json::parse(result->body);
   const std::string status = document.value("status", "");
@@ -100,34 +100,36 @@ bool poll(httplib::Client& client, const PendingJob& job, JobFigures& figures) {
   return true;
 }
 
+// One connection of the phase: batches of submissions, each polled to its end, until `end`.
+void run_job_connection(const PhaseOptions& options, Clock::time_point end, JobFigures& figures) {
+  const auto client = connect(options.url);
+  while (Clock::now() < end) {
+    std::vector<PendingJob> pending;
+    for (int i = 0; i < options.batch && Clock::now() < end; ++i) {
+      if (auto id = submit(*client, options.body, figures.submissions)) {
+        pending.push_back({*id, Clock::now()});
+      }
+    }
+    const Clock::time_point give_up = std::max(end, Clock::now()) + kDrainTime;
+    while (!pending.empty() && Clock::now() < give_up) {
+      std::this_thread::sleep_for(options.pause);
+      std::erase_if(pending, [&](const PendingJob& job) { return poll(*client, job, figures); });
+    }
+    for (std::size_t i = 0; i < pending.size(); ++i) {
+      figures.follow_ups.error("job not finished " + std::to_string(kDrainTime.count()) +
+                               " s after the phase");
+    }
+  }
+}
+
 }  // namespace
 
 nlohmann::json run_job_phase(const PhaseOptions& options) {
   const Clock::time_point start = Clock::now();
   const Clock::time_point end = start + options.duration;
-  const JobFigures figures =
-      run_concurrently<JobFigures>(options.connections, [&](int, JobFigures& figures) {
-        const auto client = connect(options.url);
-        while (Clock::now() < end) {
-          std::vector<PendingJob> pending;
-          for (int i = 0; i < options.batch && Clock::now() < end; ++i) {
-            if (auto id = submit(*client, options.body, figures.submissions)) {
-              pending.push_back({*id, Clock::now()});
-            }
-          }
-          const Clock::time_point give_up = std::max(end, Clock::now()) + kDrainTime;
-          while (!pending.empty() && Clock::now() < give_up) {
-            std::this_thread::sleep_for(options.pause);
-            std::erase_if(pending, [&](const PendingJob& job) {
-              return poll(*client, job, figures);
-            });
-          }
-          for (std::size_t i = 0; i < pending.size(); ++i) {
-            figures.follow_ups.error("job not finished " + std::to_string(kDrainTime.count()) +
-                                     " s after the phase");
-          }
-        }
-      });
+  const JobFigures figures = run_concurrently<JobFigures>(
+      options.connections,
+      [&](int, JobFigures& figures) { run_job_connection(options, end, figures); });
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   Tally all = figures.submissions;
   all.merge(figures.follow_ups);

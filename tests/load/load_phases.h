@@ -28,7 +28,7 @@ struct PhaseOptions {
   // between two requests of one connection (slowloris phase's probing clients).
   int batch = 4;
   std::chrono::milliseconds pause{50};
-  int slow_connections = 8;               // slowloris: connections that trickle their headers
+  int slow_connections = 8;                 // slowloris: connections that trickle their headers
   std::chrono::milliseconds trickle{1000};  // slowloris: pause between two header bytes
 };
 
