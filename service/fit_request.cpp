@@ -6,6 +6,7 @@
 
 #include "coefficients_request.h"
 #include "indicial/coefficients.h"
+#include "utc_time.h"
 
 namespace indicial::service {
 namespace {
@@ -27,27 +28,14 @@ nlohmann::json fit_result_json(const RationalFit& fit) {
           {"meets_tolerance", fit.meets_tolerance}};
 }
 
-std::string utc_now() {
-  const auto now = std::chrono::system_clock::now();
-  const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
-  const auto millis =
-      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
-  std::tm utc{};
-  gmtime_r(&seconds, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &utc);
-  char result[40];
-  std::snprintf(result, sizeof result, "%s.%03dZ", text, static_cast<int>(millis));
-  return result;
-}
-
 RationalFit fit_from_json(const nlohmann::json& value, CoefficientForm form,
                           const std::string& pointer) {
   RationalFit fit;
   fit.form = form;
   try {
     fit.mu = value.at("mu").get<std::vector<double>>();
-    for (const auto& a : value.at("a")) fit.a.emplace_back(a.at("re").get<double>(), a.at("im").get<double>());
+    for (const auto& a : value.at("a"))
+      fit.a.emplace_back(a.at("re").get<double>(), a.at("im").get<double>());
     fit.rms_error = value.at("rms_error").get<double>();
     fit.max_error = value.at("max_error").get<double>();
     fit.condition_number = value.at("condition_number").get<double>();
@@ -115,7 +103,8 @@ FitRequest fit_request_for_rotor(const ObjectReader& request, const CascadeInput
 
 nlohmann::json fit_settings_json(const FitRequest& request) {
   const CascadeFitSettings& settings = request.settings;
-  return {{"poles", request.auto_poles ? nlohmann::json("auto") : nlohmann::json(settings.options.poles)},
+  return {{"poles",
+           request.auto_poles ? nlohmann::json("auto") : nlohmann::json(settings.options.poles)},
           {"tolerance", settings.options.tolerance},
           {"k_max", settings.k_max},
           {"samples", settings.samples}};
@@ -162,7 +151,8 @@ RotorAeroModel rotor_model_from_fit_document(const nlohmann::json& document, int
   const std::vector<double> ibpas = rotor_ibpas(blades);
   for (int l = 0; l < blades; ++l) {
     const nlohmann::json& entry = document.at("ibpas").at(l);
-    model.ibpas.push_back({ibpas[l], fit_from_json(entry.at("C_Lh"), CoefficientForm::bending, pointer),
+    model.ibpas.push_back({ibpas[l],
+                           fit_from_json(entry.at("C_Lh"), CoefficientForm::bending, pointer),
                            fit_from_json(entry.at("C_La"), CoefficientForm::pitching, pointer),
                            fit_from_json(entry.at("C_Mh"), CoefficientForm::bending, pointer),
                            fit_from_json(entry.at("C_Ma"), CoefficientForm::pitching, pointer)});

@@ -333,8 +333,11 @@ class HttpServer::Listener {
     server_.set_write_timeout(options_.write_timeout_s, 0);
     server_.set_payload_max_length(options_.max_body_bytes);
     server_.set_tcp_nodelay(true);  // responses are written in two parts: no Nagle delay
+    // SO_REUSEADDR only: the library's default SO_REUSEPORT would let a second service bind the
+    // same port and share its connections (and, on one database, re-queue its running jobs).
     server_.set_socket_options([this](socket_t sock) {
-      httplib::default_socket_options(sock);
+      int yes = 1;
+      setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
       listening_socket_ = sock;
     });
 
@@ -589,5 +592,25 @@ void HttpServer::stop() {
 bool HttpServer::is_running() const { return listener_ != nullptr && listener_->is_running(); }
 
 int HttpServer::port() const { return listener_ != nullptr ? listener_->port() : 0; }
+
+// ---------------------------------------------------------------------------------------------
+
+std::optional<int> http_get_status(const std::string& url, std::chrono::milliseconds timeout) {
+  constexpr std::string_view kScheme = "http://";
+  if (url.rfind(kScheme, 0) != 0) return std::nullopt;
+  const std::size_t path_start = url.find('/', kScheme.size());
+  const std::string path = path_start == std::string::npos ? "/" : url.substr(path_start);
+  httplib::Client client(url.substr(0, path_start));
+  if (!client.is_valid()) return std::nullopt;
+  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(timeout);
+  const auto microseconds =
+      std::chrono::duration_cast<std::chrono::microseconds>(timeout - seconds);
+  client.set_connection_timeout(seconds.count(), microseconds.count());
+  client.set_read_timeout(seconds.count(), microseconds.count());
+  client.set_write_timeout(seconds.count(), microseconds.count());
+  const httplib::Result response = client.Get(path.c_str());
+  if (!response) return std::nullopt;
+  return response->status;
+}
 
 }  // namespace indicial::service
