@@ -5,4 +5,6 @@ target_include_directories(indicial_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(indicial_engine PUBLIC Eigen3::Eigen)
 target_compile_definitions(indicial_engine PUBLIC INDICIAL_VERSION="${PROJECT_VERSION}")
 # Complex division without the C99 Annex G overflow guards: every quotient here is well scaled.
-target_compile_options(indicial_engine PRIVATE -fcx-limited-range)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(indicial_engine PRIVATE -fcx-limited-range)
+endif()

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian packages indicial builds and runs with (skips what is present).
+# Usage: tools/install-deps.sh [PACKAGE...]   (given packages replace the default list)
 set -euo pipefail
 packages=(g++ cmake make pkg-config libeigen3-dev nlohmann-json3-dev libcpp-httplib-dev
           libsqlite3-dev libssl-dev catch2 libvalijson-dev python3)
+[ $# -gt 0 ] && packages=("$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

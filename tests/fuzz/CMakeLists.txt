@@ -5,12 +5,6 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "INDICIAL_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
 endif()
 
-# clang 14 has no -fcx-limited-range (GCC's complex division without overflow guards); the fuzz
-# targets compute no coefficients, so the engine is built here with the standard division.
-get_target_property(engine_options indicial_engine COMPILE_OPTIONS)
-list(REMOVE_ITEM engine_options -fcx-limited-range)
-set_target_properties(indicial_engine PROPERTIES COMPILE_OPTIONS "${engine_options}")
-
 file(GLOB FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(source ${FUZZ_SOURCES})
   get_filename_component(name ${source} NAME_WE)
