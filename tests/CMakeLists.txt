@@ -3,7 +3,9 @@ include(Catch)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/service/*.cpp)
 add_executable(indicial_tests test_main.cpp ${TEST_SOURCES})
-target_link_libraries(indicial_tests PRIVATE indicial_cli PkgConfig::HTTPLIB Catch2::Catch2)
+find_package(EXPAT REQUIRED)  # the XML parser of the picture tests (service/svg_document.h)
+target_link_libraries(indicial_tests PRIVATE indicial_cli PkgConfig::HTTPLIB Catch2::Catch2
+                      EXPAT::EXPAT)
 # The engine's internal headers (kernel, wakes, quadrature), for the tests of those parts.
 target_include_directories(indicial_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_compile_definitions(indicial_tests PRIVATE

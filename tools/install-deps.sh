@@ -3,8 +3,8 @@
 # Usage: tools/install-deps.sh [PACKAGE...]   (given packages replace the default list)
 set -euo pipefail
 packages=(g++ cmake make pkg-config libeigen3-dev nlohmann-json3-dev libcpp-httplib-dev
-          libsqlite3-dev libssl-dev catch2 libvalijson-dev python3 clang-format librsvg2-bin
-          chromium)
+          libsqlite3-dev libssl-dev catch2 libvalijson-dev libexpat1-dev python3 clang-format
+          librsvg2-bin chromium)
 packages+=(python3-pip python3-numpy)  # the Python client's install and its NumPy check
 [ $# -gt 0 ] && packages=("$@")
 missing=()

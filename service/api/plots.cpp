@@ -172,12 +172,17 @@ std::string ibpa_name(double ibpa_deg) {
 
 }  // namespace
 
-std::string job_case_title(const nlohmann::json& request, const nlohmann::json& result) {
+std::string rotor_case_words(const nlohmann::json& request) {
   std::vector<std::string> words;
   if (const auto blades = number_at(request, "/blades")) words.push_back("B = " + number(*blades));
   if (request.is_object() && request.contains("cascade")) {
     words.push_back(cascade_words(request["cascade"]));
   }
+  return joined(words);
+}
+
+std::string job_case_title(const nlohmann::json& request, const nlohmann::json& result) {
+  std::vector<std::string> words = {rotor_case_words(request)};
   if (const auto velocity = number_at(request, "/flow/velocity")) {
     words.push_back("U = " + number(*velocity) + " m/s");
   }

@@ -10,6 +10,9 @@ namespace indicial::service {
 // one curve per blade.
 inline constexpr int kMostBladesDrawnEach = 8;
 
+// The rotor of a request in a line, as far as it says it: "B = 4, stagger 30°, s/c 1".
+std::string rotor_case_words(const nlohmann::json& request);
+
 // The case of a job in a line: blades, stagger, s/c, flow velocity, mistuning, forcing and the
 // IBPA of a single traveling wave, as far as `request` (and `result`) say them.
 std::string job_case_title(const nlohmann::json& request, const nlohmann::json& result);

@@ -43,18 +43,27 @@ std::string axis_title(const PlotAxis& axis) {
   return axis.unit.empty() ? axis.label : axis.label + " [" + axis.unit + "]";
 }
 
-// The smallest and largest finite values of `values` over every series, or [0, 1].
-std::pair<double, double> finite_range(const std::vector<PlotSeries>& series, bool use_x) {
+// The smallest and largest finite values of x (or y) over every series, guide and marker of the
+// panel, or [0, 1].
+std::pair<double, double> finite_range(const PlotPanel& panel, bool use_x) {
   double low = std::numeric_limits<double>::infinity();
   double high = -low;
-  for (const PlotSeries& s : series) {
+  const auto include = [&](double v) {
+    if (!std::isfinite(v)) return;
+    low = std::min(low, v);
+    high = std::max(high, v);
+  };
+  for (const PlotSeries& s : panel.series) {
     const std::size_t count = std::min(s.x.size(), s.y.size());
     for (std::size_t i = 0; i < count; ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      const double v = use_x ? s.x[i] : s.y[i];
-      low = std::min(low, v);
-      high = std::max(high, v);
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) include(use_x ? s.x[i] : s.y[i]);
     }
+  }
+  for (const PlotGuide& guide : panel.guides) {
+    if ((guide.axis == PlotGuide::Axis::kX) == use_x) include(guide.value);
+  }
+  for (const PlotMarker& marker : panel.markers) {
+    if (std::isfinite(marker.x) && std::isfinite(marker.y)) include(use_x ? marker.x : marker.y);
   }
   if (low > high) return {0.0, 1.0};
   return {low, high};
@@ -99,12 +108,78 @@ LegendLayout legend_layout(const PlotPanel& panel, int panel_height) {
   LegendLayout layout;
   layout.rows = std::max(1, (panel_height - kMarginTop - 20) / static_cast<int>(kLegendRow) + 1);
   double longest = 0.0;
-  for (const PlotSeries& series : panel.series)
+  int entries = 0;
+  for (const PlotSeries& series : panel.series) {
+    if (series.name.empty()) continue;
     longest = std::max(longest, text_width(series.name, 12));
+    ++entries;
+  }
   layout.column_width = 28.0 + longest + 12.0;
-  const int columns = (static_cast<int>(panel.series.size()) + layout.rows - 1) / layout.rows;
+  const int columns = (entries + layout.rows - 1) / layout.rows;
   layout.width = 14.0 + columns * layout.column_width;
   return layout;
+}
+
+constexpr double kLabelGap = 6.0;  // px between a guide or marker and its label
+
+std::string dash_attribute(const std::string& dash) {
+  return dash.empty() ? "" : " stroke-dasharray=\"" + escape_xml(dash) + "\"";
+}
+
+// A value written so that it reads back as the same double.
+std::string exact(double value) { return format("%.*g", value, 17); }
+
+// A label at (x, y) in plot px, haloed in white, kept inside the plot area: anchored at its
+// start, or at its end when it would run past the right edge.
+void render_label(const std::string& text, double x, double y, double gap, const Scale& sx,
+                  const std::string& colour, std::string& svg) {
+  const double width = text_width(text, 12);
+  const double right = std::max(sx.pixel_low, sx.pixel_high);
+  const bool fits_right = x + gap + width <= right;
+  svg += "<text x=\"" + px(fits_right ? x + gap : x - gap) + "\" y=\"" + px(y) + "\"" +
+         (fits_right ? "" : " text-anchor=\"end\"") + " fill=\"" + escape_xml(colour) +
+         "\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">" + escape_xml(text) +
+         "</text>\n";
+}
+
+void render_guide(const PlotGuide& guide, const Scale& sx, const Scale& sy, std::string& svg) {
+  const bool vertical = guide.axis == PlotGuide::Axis::kX;
+  const double at = vertical ? sx(guide.value) : sy(guide.value);
+  svg += "<line x1=\"" + px(vertical ? at : sx.pixel_low) + "\" y1=\"" +
+         px(vertical ? sy.pixel_low : at) + "\" x2=\"" + px(vertical ? at : sx.pixel_high) +
+         "\" y2=\"" + px(vertical ? sy.pixel_high : at) + "\" stroke=\"" + escape_xml(guide.colour) +
+         "\" stroke-width=\"1.2\" stroke-dasharray=\"5 3\"/>\n";
+}
+
+// A vertical guide's label near the top of the plot, the `row`-th of them one line lower; a
+// horizontal guide's just above its line (below it at the top of the plot), at the left for
+// even rows and at the right for odd ones.
+void render_guide_label(const PlotGuide& guide, const Scale& sx, const Scale& sy, int row,
+                        std::string& svg) {
+  if (guide.label.empty()) return;
+  const double top = sy.pixel_high;
+  if (guide.axis == PlotGuide::Axis::kX) {
+    render_label(guide.label, sx(guide.value), top + 14 + 15 * row, 4, sx, guide.colour, svg);
+    return;
+  }
+  const double y = sy(guide.value);
+  render_label(guide.label, row % 2 == 0 ? sx.pixel_low : sx.pixel_high,
+               y - 5 < top + 12 ? y + 15 : y - 5, 6, sx, guide.colour, svg);
+}
+
+void render_marker(const PlotMarker& marker, const Scale& sx, const Scale& sy, std::string& svg) {
+  if (!std::isfinite(marker.x) || !std::isfinite(marker.y)) return;
+  const double x = sx(marker.x), y = sy(marker.y);
+  svg += "<g class=\"" + escape_xml(marker.name) + "\" data-x=\"" + exact(marker.x) +
+         "\" data-y=\"" + exact(marker.y) + "\">\n<circle cx=\"" + px(x) + "\" cy=\"" + px(y) +
+         "\" r=\"5\" fill=\"" + escape_xml(marker.colour) +
+         "\" stroke=\"white\" stroke-width=\"1.5\"/>\n";
+  if (!marker.label.empty()) {
+    const double top = sy.pixel_high;
+    render_label(marker.label, x, y - kLabelGap - 2 < top + 12 ? y + 16 : y - kLabelGap - 2,
+                 kLabelGap + 2, sx, marker.colour, svg);
+  }
+  svg += "</g>\n";
 }
 
 // A panel's place on the canvas, in px.
@@ -119,8 +194,8 @@ void render_panel(const PlotPanel& panel, int index, const Cell& cell, std::stri
   const double top = cell.y;
   const double plot_top = top + kMarginTop;
   const double bottom = top + cell.height - kMarginBottom;
-  const auto [x_min, x_max] = finite_range(panel.series, true);
-  const auto [y_min, y_max] = finite_range(panel.series, false);
+  const auto [x_min, x_max] = finite_range(panel, true);
+  const auto [y_min, y_max] = finite_range(panel, false);
   const AxisTicks x_ticks = nice_ticks(x_min, x_max, 8);
   const AxisTicks y_ticks = nice_ticks(y_min, y_max, 5);
   const Scale sx{x_ticks.values.front(), x_ticks.values.back(), left, right};
@@ -155,20 +230,22 @@ void render_panel(const PlotPanel& panel, int index, const Cell& cell, std::stri
          "</text>\n";
 
   svg += "<g clip-path=\"url(#" + clip + ")\">\n";
+  for (const PlotGuide& guide : panel.guides) render_guide(guide, sx, sy, svg);
   std::vector<std::string> colours;
   for (std::size_t s = 0; s < panel.series.size(); ++s) {
     const PlotSeries& series = panel.series[s];
     const std::string colour =
         series.colour.empty() ? kPalette[s % std::size(kPalette)] : escape_xml(series.colour);
     colours.push_back(colour);
+    const std::string dash = dash_attribute(series.dash);
     const bool line = series.style != SeriesStyle::kMarkers;
     const bool markers = series.style != SeriesStyle::kLine;
     std::string points;
     int segment_points = 0;
     const auto flush = [&] {
       if (line && segment_points >= 2) {
-        svg += "<polyline fill=\"none\" stroke=\"" + colour +
-               "\" stroke-width=\"1.5\" stroke-linejoin=\"round\" points=\"" + points + "\"/>\n";
+        svg += "<polyline fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"1.5\"" + dash +
+               " stroke-linejoin=\"round\" points=\"" + points + "\"/>\n";
       }
       points.clear();
       segment_points = 0;
@@ -190,15 +267,24 @@ void render_panel(const PlotPanel& panel, int index, const Cell& cell, std::stri
     flush();
   }
   svg += "</g>\n";
+  int rows[2] = {0, 0};  // labels of vertical and of horizontal guides so far
+  for (const PlotGuide& guide : panel.guides) {
+    render_guide_label(guide, sx, sy, rows[guide.axis == PlotGuide::Axis::kX ? 0 : 1]++, svg);
+  }
+  for (const PlotMarker& marker : panel.markers) render_marker(marker, sx, sy, svg);
 
   const LegendLayout legend = legend_layout(panel, static_cast<int>(cell.height));
+  int entry = 0;
   for (std::size_t s = 0; s < panel.series.size(); ++s) {
-    const int row = static_cast<int>(s) % legend.rows, column = static_cast<int>(s) / legend.rows;
+    if (panel.series[s].name.empty()) continue;
+    const int row = entry % legend.rows, column = entry / legend.rows;
+    ++entry;
     const double y = plot_top + 12 + kLegendRow * row;
     const double x = right + 14 + legend.column_width * column;
     if (panel.series[s].style != SeriesStyle::kMarkers) {
       svg += "<line x1=\"" + px(x) + "\" y1=\"" + px(y) + "\" x2=\"" + px(x + 22) + "\" y2=\"" +
-             px(y) + "\" stroke=\"" + colours[s] + "\" stroke-width=\"2\"/>\n";
+             px(y) + "\" stroke=\"" + colours[s] + "\" stroke-width=\"2\"" +
+             dash_attribute(panel.series[s].dash) + "/>\n";
     }
     if (panel.series[s].style != SeriesStyle::kLine) {
       svg += "<circle cx=\"" + px(x + 11) + "\" cy=\"" + px(y) + "\" r=\"3\" fill=\"" + colours[s] +
@@ -213,8 +299,19 @@ void render_panel(const PlotPanel& panel, int index, const Cell& cell, std::stri
 }  // namespace
 
 PlotPanel& PlotPanel::add_series(std::string name, std::vector<double> x, std::vector<double> y,
-                                 SeriesStyle style, std::string colour) {
-  series.push_back({std::move(name), std::move(x), std::move(y), style, std::move(colour)});
+                                 SeriesStyle style, std::string colour, std::string dash) {
+  series.push_back(
+      {std::move(name), std::move(x), std::move(y), style, std::move(colour), std::move(dash)});
+  return *this;
+}
+
+PlotPanel& PlotPanel::add_guide(PlotGuide guide) {
+  guides.push_back(std::move(guide));
+  return *this;
+}
+
+PlotPanel& PlotPanel::add_marker(PlotMarker marker) {
+  markers.push_back(std::move(marker));
   return *this;
 }
 

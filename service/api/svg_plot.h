@@ -1,6 +1,7 @@
 // Line charts as standalone SVG documents: panels in a grid of one or more columns, each with a
-// title, labelled axes with 1-2-5 ticks, named series in distinct colours and a legend. The
-// canvas grows to hold every title and legend: none is clipped.
+// title, labelled axes with 1-2-5 ticks, named series in distinct colours and a legend, and
+// labelled guide lines and marked points. The canvas grows to hold every title and legend: none
+// is clipped.
 #pragma once
 
 #include <deque>
@@ -16,12 +17,33 @@ enum class SeriesStyle {
   kLineAndMarkers,  // both
 };
 
+// A series without points is an entry of the legend alone; one without a name has no entry.
 struct PlotSeries {
   std::string name;  // shown in the legend
   std::vector<double> x;
   std::vector<double> y;  // as many values as x; non-finite points are skipped
   SeriesStyle style = SeriesStyle::kLine;
   std::string colour;  // a CSS colour; "" takes the next colour of the palette
+  std::string dash;    // an SVG stroke-dasharray such as "6 4"; "" draws solid lines
+};
+
+// A dashed line across the plot at one value of x (vertical) or of y (horizontal), labelled
+// inside the plot area at its top or left end.
+struct PlotGuide {
+  enum class Axis { kX, kY };
+  Axis axis = Axis::kY;
+  double value = 0.0;
+  std::string label;
+  std::string colour = "#555";
+};
+
+// A point drawn as a ringed dot and labelled beside it, inside the plot area. Its group carries
+// the class `name` and the point's data coordinates as data-x and data-y.
+struct PlotMarker {
+  double x = 0.0, y = 0.0;
+  std::string label;
+  std::string name;  // e.g. "flutter-point"
+  std::string colour = "#000";
 };
 
 struct PlotAxis {
@@ -34,9 +56,14 @@ struct PlotPanel {
   PlotAxis x_axis;
   PlotAxis y_axis;
   std::vector<PlotSeries> series;
+  std::vector<PlotGuide> guides;    // the axes' ranges include their values
+  std::vector<PlotMarker> markers;  // the axes' ranges include their points
 
   PlotPanel& add_series(std::string name, std::vector<double> x, std::vector<double> y,
-                        SeriesStyle style = SeriesStyle::kLine, std::string colour = "");
+                        SeriesStyle style = SeriesStyle::kLine, std::string colour = "",
+                        std::string dash = "");
+  PlotPanel& add_guide(PlotGuide guide);
+  PlotPanel& add_marker(PlotMarker marker);
 };
 
 // Axis ticks at the multiples of a step of 1, 2 or 5 times a power of ten.

@@ -14,9 +14,12 @@
 #include "digests.h"
 #include "fit_service.h"
 #include "flutter_request.h"
+#include "flutter_report.h"
 #include "forces_request.h"
+#include "html_page.h"
 #include "ids.h"
 #include "job_request.h"
+#include "mode_plots.h"
 #include "plots.h"
 #include "problem.h"
 #include "result_tables.h"
@@ -172,6 +175,11 @@ void count_abandoned_computations(Metrics& metrics, double amount) {
 const std::vector<std::string> kResultMediaTypes = {"application/json", "text/csv",
                                                     "application/x-npz"};
 
+// The representations of POST /v1/stability and of POST /v1/flutter, the default first.
+const std::vector<std::string> kPictureMediaTypes = {"application/json", "image/svg+xml"};
+const std::vector<std::string> kFlutterMediaTypes = {"application/json", "image/svg+xml",
+                                                     "text/html"};
+
 // 406 naming the media types the resource offers.
 HttpResponse not_acceptable(const std::vector<std::string>& offered) {
   std::string list;
@@ -309,31 +317,58 @@ void Application::add_computation_route(const std::string& pattern,
 void Application::add_computation_route(
     const std::string& pattern,
     std::function<HttpResponse(const Json&, const AbandonCheck&)> answer) {
-  request_schema_name(schemas_.document(), pattern);  // throws now if the route has no schema
   server_.add_route(
       "POST", pattern,
-      answering_request_errors([this, pattern, answer](const HttpRequest& request) {
-        const Json document = read_document(request, pattern);
-        const std::optional<ComputeSlots::Turn> turn = computations_.acquire(request.client_gone);
-        if (!turn) {
-          return with_header(
-              problem_response(
-                  503, "The service is busy: " + std::to_string(computations_.running_limit()) +
-                           " computations run and " +
-                           std::to_string(computations_.waiting_limit()) +
-                           " wait; try again later."),
-              "Retry-After", std::to_string(options_.retry_after_s));
-        }
-        if (options_.computation_started) options_.computation_started();
-        try {
-          return answer(document, request.client_gone);
-        } catch (const ComputationAbandoned&) {
-          count_abandoned_computations(server_.metrics(), 1.0);
-          return problem_response(503,
-                                  "The client closed its connection; the computation "
-                                  "was abandoned.");
-        }
+      computation_handler(pattern, [answer = std::move(answer)](const HttpRequest&,
+                                                                const Json& document,
+                                                                const AbandonCheck& client_gone) {
+        return answer(document, client_gone);
       }));
+}
+
+void Application::add_negotiated_computation_route(
+    const std::string& pattern, std::vector<std::string> offers,
+    std::function<HttpResponse(const Json&, const std::string&)> answer) {
+  const auto picked = [offers](const HttpRequest& request) {
+    return negotiate_media_type(request.header("Accept"), offers);
+  };
+  const HttpHandler computation = computation_handler(
+      pattern, [picked, answer = std::move(answer)](const HttpRequest& request,
+                                                    const Json& document, const AbandonCheck&) {
+        return answer(document, *picked(request));
+      });
+  server_.add_route("POST", pattern, [picked, offers, computation](const HttpRequest& request) {
+    if (!picked(request)) return not_acceptable(offers);
+    return with_header(computation(request), "Vary", "Accept");
+  });
+}
+
+HttpHandler Application::computation_handler(
+    const std::string& pattern,
+    std::function<HttpResponse(const HttpRequest&, const Json&, const AbandonCheck&)> answer) {
+  request_schema_name(schemas_.document(), pattern);  // throws now if the route has no schema
+  return answering_request_errors([this, pattern, answer](const HttpRequest& request) {
+    const Json document = read_document(request, pattern);
+    const std::optional<ComputeSlots::Turn> turn = computations_.acquire(request.client_gone);
+    if (!turn) {
+      return with_header(
+          problem_response(503, "The service is busy: " +
+                                    std::to_string(computations_.running_limit()) +
+                                    " computations run and " +
+                                    std::to_string(computations_.waiting_limit()) +
+                                    " wait; try again later."),
+          "Retry-After", std::to_string(options_.retry_after_s));
+    }
+    if (options_.computation_started) options_.computation_started();
+    try {
+      return answer(request, document, request.client_gone);
+    } catch (const ComputationAbandoned&) {
+      count_abandoned_computations(server_.metrics(), 1.0);
+      return problem_response(503,
+                              "The client closed its connection; the computation "
+                              "was abandoned.");
+    }
+  });
 }
 
 Json Application::read_document(const HttpRequest& request, const std::string& route) const {
@@ -360,12 +395,24 @@ void Application::add_routes() {
       });
   add_computation_route("/v1/fits", [this](const Json& request) { return create_fit(request); });
   add_document_route("/v1/jobs", [this](const Json& request) { return submit_job(request); });
-  add_computation_route("/v1/stability", [this, &limits](const Json& request) {
-    return json_response(200, stability_document(request, limits, store_.get()));
-  });
-  add_computation_route("/v1/flutter", [this, &limits](const Json& request) {
-    return json_response(200, flutter_document(request, limits, store_.get()));
-  });
+  add_negotiated_computation_route(
+      "/v1/stability", kPictureMediaTypes,
+      [this, &limits](const Json& request, const std::string& type) {
+        const Json document = stability_document(request, limits, store_.get());
+        if (type == "image/svg+xml") return svg_response(stability_plot_svg(document, request));
+        return json_response(200, document);
+      });
+  add_negotiated_computation_route(
+      "/v1/flutter", kFlutterMediaTypes,
+      [this, &limits](const Json& request, const std::string& type) {
+        const Json document = flutter_document(request, limits, store_.get());
+        if (type == "image/svg+xml") return svg_response(flutter_plot_svg(document, request));
+        if (type == "text/html") {
+          return html_response(
+              flutter_report_html(document, request, flutter_plot_svg(document, request)));
+        }
+        return json_response(200, document);
+      });
   add_computation_route("/v1/forces", [this, &limits](const Json& request) {
     return json_response(200, forces_document(request, limits, store_.get()));
   });

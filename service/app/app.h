@@ -13,6 +13,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "compute_slots.h"
 #include "http_server.h"
@@ -86,6 +87,17 @@ class Application {
       std::function<HttpResponse(const nlohmann::json&, const AbandonCheck&)> answer);
   void add_computation_route(const std::string& pattern,
                              std::function<HttpResponse(const nlohmann::json&)> answer);
+  // A computation route answered in one of the media types `offers` (the first by default):
+  // the Accept header picks one before the body is read, 406 naming them when it takes none;
+  // `answer` gets the type picked. Every answer of the route varies by Accept.
+  void add_negotiated_computation_route(
+      const std::string& pattern, std::vector<std::string> offers,
+      std::function<HttpResponse(const nlohmann::json&, const std::string&)> answer);
+  // The handler of a computation route (see add_computation_route).
+  HttpHandler computation_handler(
+      const std::string& pattern,
+      std::function<HttpResponse(const HttpRequest&, const nlohmann::json&, const AbandonCheck&)>
+          answer);
 
   HttpResponse create_fit(const nlohmann::json& request);
   HttpResponse list_fits(const HttpRequest& request) const;

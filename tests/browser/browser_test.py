@@ -1,12 +1,14 @@
 """The pictures and pages of a live service in real renderers.
 
-Every SVG picture (job plots of a 4-blade, a mistuned and a 16-blade rotor; a fit plot) is
+Every SVG picture (job plots of a 4-blade, a mistuned and a 16-blade rotor; a fit plot; the
+V-g/V-f diagrams of a flutter sweep and the damping against IBPA of a stability analysis) is
 rendered by rsvg-convert: the PNG must not be blank, and, rendered onto a canvas with a margin
 around the picture's own, nothing may fall outside the picture (no title or legend overflows).
-The index, each job report and the fit report are loaded by headless Chromium: the page must
-log no console message (the pages run no script, so any message is an error or a violation of
-the Content-Security-Policy), its DOM must hold what the page shows, and its screenshot must not
-be blank. Usage: INDICIAL_URL=http://127.0.0.1:PORT python3 tests/browser/browser_test.py
+The index, each job report, the fit report and the flutter page are loaded by headless
+Chromium: the page must log no console message (the pages run no script, so any message is an
+error or a violation of the Content-Security-Policy), its DOM must hold what the page shows, and
+its screenshot must not be blank.
+Usage: INDICIAL_URL=http://127.0.0.1:PORT python3 tests/browser/browser_test.py
 """
 import copy
 import json
@@ -35,10 +37,10 @@ def check(condition, message):
         failures.append(message)
 
 
-def request(path, body=None):
+def request(path, body=None, accept="application/json"):
     data = None if body is None else json.dumps(body).encode()
     req = urllib.request.Request(URL + path, data=data, method="POST" if data else "GET",
-                                 headers={"Content-Type": "application/json"})
+                                 headers={"Content-Type": "application/json", "Accept": accept})
     with urllib.request.urlopen(req, timeout=600) as response:
         return response.status, dict(response.headers), response.read()
 
@@ -113,7 +115,8 @@ def check_page(name, path, expected):
          "--no-first-run", "--disable-extensions", "--enable-logging=stderr", "--v=0",
          "--hide-scrollbars",
          "--user-data-dir=" + os.path.join(WORK, "chromium-" + name),
-         "--window-size=900,1200", "--screenshot=" + shot, "--dump-dom", URL + path],
+         "--window-size=900,1200", "--screenshot=" + shot, "--dump-dom",
+         path if path.startswith("file://") else URL + path],
         capture_output=True, text=True, timeout=600)
     check(result.returncode == 0, f"{name}: chromium loads {path}")
     console = [line for line in result.stderr.splitlines() if ":CONSOLE" in line]
@@ -148,6 +151,15 @@ def main():
     for name, job_id in jobs.items():
         check_svg("job_" + name, request(f"/v1/jobs/{job_id}/plot.svg")[2].decode())
     check_svg("fit", request(f"/v1/fits/{fit_id}/plot.svg")[2].decode())
+    # The pictures of a flutter sweep and of a stability analysis, and the sweep's page (a POST
+    # answer, so loaded from a file).
+    svg = "image/svg+xml"
+    check_svg("flutter", request("/v1/flutter", example("flutter_reference"), svg)[2].decode())
+    check_svg("stability",
+              request("/v1/stability", example("stability_reference"), svg)[2].decode())
+    flutter_page = os.path.join(WORK, "flutter.html")
+    with open(flutter_page, "wb") as file:
+        file.write(request("/v1/flutter", example("flutter_reference"), "text/html")[2])
 
     check_page("index", "/", ["Recent jobs", "Recent fits", jobs["tuned"], fit_id])
     check_page("job_tuned", f"/v1/jobs/{jobs['tuned']}/report.html",
@@ -155,6 +167,8 @@ def main():
     check_page("job_blades16", f"/v1/jobs/{jobs['blades16']}/report.html",
                ["amplitude per blade", "B = 16"])
     check_page("fit", f"/v1/fits/{fit_id}/report.html", ["Fit quality", "IBPA 270.0°"])
+    check_page("flutter", "file://" + flutter_page, ["Flutter at U = ", "Divergence at U = ",
+                                                     "flutter-point", "Request"])
 
     if failures:
         print(f"{len(failures)} failure(s); renderings kept in {WORK}")

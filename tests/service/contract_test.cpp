@@ -120,6 +120,14 @@ TEST_CASE("every declared response of the service satisfies its OpenAPI schema",
     check_document_route("/v1/forces", forces_request(), 200);
     Json flutter = flutter_request();
     check_document_route("/v1/flutter", flutter, 200);
+    for (const auto& [path, body] : {std::pair{"/v1/flutter", flutter_request()},
+                                     std::pair{"/v1/stability", stability_request()}}) {
+      for (const char* accept : {"image/svg+xml", "text/html", "image/png"}) {
+        contract.check(path, "post",
+                       client.Post(path, httplib::Headers{{"Accept", accept}}, body.dump(),
+                                   "application/json"));
+      }
+    }
     flutter["fit_id"] = "0123456789abcdef";
     contract.check("/v1/flutter", "post", post("/v1/flutter", flutter.dump()));
     Json forces = forces_request();

@@ -7,11 +7,13 @@
 #include <string>
 
 #include "fit_service.h"
+#include "flutter_request.h"
 #include "indicial/cascade_fit.h"
 #include "indicial/stability.h"
 #include "job_request.h"
+#include "mode_plots.h"
 #include "plots.h"
-#include "svg_plot.h"
+#include "stability_request.h"
 
 using nlohmann::json;
 namespace service = indicial::service;
@@ -101,20 +103,12 @@ void damping_against_ibpa(const std::string& folder) {
   const indicial::BladeProperties blade{0.8640, 0.000462, 0.0, 394600.0, 211.0};
   indicial::CascadeFitOptions settings;
   settings.rational.poles = 2;
-  service::SvgPlot plot("Aeroelastic damping against interblade phase angle (reference cascade)",
-                        900, 320);
-  auto& panel = plot.add_panel("Damping ratio of the two modes, 36-bladed rotor", {"IBPA", "deg"},
-                               {"damping ratio", ""});
-  std::vector<double> angle, lower, upper;
-  const auto rotor = indicial::fit_rotor(cascade, 36, settings);
-  for (const auto& wave : indicial::tuned_rotor_modes(blade, flow, rotor, true)) {
-    angle.push_back(wave.ibpa * 180.0 / indicial::kPi);
-    lower.push_back(wave.modes.at(0).damping_ratio);
-    upper.push_back(wave.modes.at(1).damping_ratio);
-  }
-  panel.add_series("lower-frequency mode", angle, lower, service::SeriesStyle::kLineAndMarkers)
-      .add_series("higher-frequency mode", angle, upper, service::SeriesStyle::kLineAndMarkers);
-  write(folder + "/damping_against_ibpa.svg", plot.render());
+  const service::Limits limits;
+  json rotor36 = example("stability_reference");
+  rotor36["blades"] = 36;
+  write(folder + "/damping_against_ibpa.svg",
+        service::stability_plot_svg(service::stability_document(rotor36, limits, nullptr),
+                                    rotor36));
 
   std::printf("### Tuned reference rotor (B = 4): aeroelastic modes\n\n");
   std::printf("| IBPA | frequency [Hz] | damping ratio | decay time [s] |\n|---|---|---|---|\n");
@@ -128,6 +122,13 @@ void damping_against_ibpa(const std::string& folder) {
   std::printf("\n");
 }
 
+// The V-g and V-f diagrams of the reference rotor's sweep (docs/flutter.md).
+void flutter_figure(const std::string& folder) {
+  const json request = example("flutter_reference");
+  const json sweep = service::flutter_document(request, service::Limits(), nullptr);
+  write(folder + "/flutter_reference.svg", service::flutter_plot_svg(sweep, request));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -135,6 +136,7 @@ int main(int argc, char** argv) {
   fit_figures_and_table(folder);
   damping_table();
   damping_against_ibpa(folder);
+  flutter_figure(folder);
   reference_run_figures(folder);
   return 0;
 }
