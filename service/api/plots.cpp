@@ -300,6 +300,8 @@ std::string fit_plot_svg(const nlohmann::json& document) {
       PlotPanel panel{std::string(kCoefficientNames[c]) + " at " + ibpa_name(beta_deg),
                       {"reduced frequency k", ""},
                       {kCoefficientNames[c], ""},
+                      {},
+                      {},
                       {}};
       panel.add_series("Re (cascade)", k_samples, re, SeriesStyle::kMarkers, "#1f77b4")
           .add_series("Im (cascade)", k_samples, im, SeriesStyle::kMarkers, "#d62728")

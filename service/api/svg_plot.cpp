@@ -381,7 +381,7 @@ SvgPlot::SvgPlot(std::string title, int width, int panel_height, int columns)
       columns_(std::max(1, columns)) {}
 
 PlotPanel& SvgPlot::add_panel(std::string title, PlotAxis x_axis, PlotAxis y_axis) {
-  panels_.push_back({std::move(title), std::move(x_axis), std::move(y_axis), {}});
+  panels_.push_back({std::move(title), std::move(x_axis), std::move(y_axis), {}, {}, {}});
   return panels_.back();
 }
 

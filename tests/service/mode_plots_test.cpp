@@ -74,6 +74,12 @@ std::size_t texts_containing(const SvgElement& root, const std::string& what) {
   return n;
 }
 
+std::size_t texts_equal_to(const SvgElement& root, const std::string& what) {
+  std::size_t n = 0;
+  for (const SvgElement* text : root.all("text")) n += text->text == what;
+  return n;
+}
+
 // Every text that is not rotated lies on the canvas; every haloed label (of a guide or marker)
 // lies inside the plot area of its panel.
 void check_texts_inside(const SvgElement& root, const std::vector<DrawnPanel>& panels) {
@@ -133,7 +139,7 @@ TEST_CASE("the V-g and V-f diagrams mark the flutter point and the divergence ve
   CHECK(root->all("polyline").size() == 2 * 4);
   for (const char* entry :
        {"IBPA 0°", "IBPA 180°", "mode 0, lower frequency", "mode 1, higher frequency"}) {
-    CHECK(texts_containing(*root, entry) == 2);
+    CHECK(texts_equal_to(*root, entry) == 2);
   }
 
   // The flutter point at (62.5 m/s, damping 0) and (62.5 m/s, 51.25 Hz), where the axes put it.

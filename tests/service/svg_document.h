@@ -87,12 +87,12 @@ inline std::unique_ptr<SvgElement> parse_svg(const std::string& text) {
 }
 
 // The horizontal extent [left, right] of a <text> element's text at its font-size (12 px unless
-// it says), counting 0.62 em a character (a UTF-8 character once), a generous sans-serif width.
+// it says), counting 0.6 em a character (a UTF-8 character once), a typical sans-serif width.
 inline std::pair<double, double> text_extent(const SvgElement& text) {
   const double font_size = text.has("font-size") ? text.number("font-size") : 12.0;
   double characters = 0;
   for (unsigned char c : text.text) characters += (c & 0xC0) == 0x80 ? 0 : 1;
-  const double width = 0.62 * font_size * characters;
+  const double width = 0.6 * font_size * characters;
   const double x = text.number("x");
   const std::string anchor = text.attribute("text-anchor");
   if (anchor == "end") return {x - width, x};
@@ -122,7 +122,8 @@ inline std::vector<DrawnPanel> drawn_panels(const SvgElement& root) {
   std::vector<DrawnPanel> panels;
   for (const auto& child : root.children) {
     if (child->name != "g") continue;
-    DrawnPanel panel{child.get()};
+    DrawnPanel panel;
+    panel.group = child.get();
     bool framed = false;
     for (const SvgElement* rect : child->all("rect")) {
       if (rect->attribute("fill") != "none" || rect->attribute("stroke") != "#333") continue;
