@@ -15,19 +15,24 @@ namespace {
 using Json = nlohmann::json;
 
 constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
-constexpr const char* kIbpaColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b",
-                                        "#e377c2", "#17becf", "#bcbd22"};
+constexpr const char* kIbpaColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd",
+                                        "#8c564b", "#e377c2", "#17becf", "#bcbd22"};
 constexpr const char* kMarkColour = "#d62728";        // the flutter point, the least-damped mode
 constexpr const char* kDivergenceColour = "#6a3d9a";  // the divergence velocity
 constexpr const char* kStyleColour = "#555";          // legend entries of a line style alone
 constexpr int kMostIbpasMarked = 64;  // damping against IBPA: a dot per IBPA up to this many
+// The V-g panel shows damping ratios within +-this: a mode far from the flutter boundary (heavily
+// damped, or an overdamped one near -1) would otherwise flatten the zero crossings.
+constexpr double kDampingWindow = 0.3;
 
 // Mode 0 solid, mode 1 dashed, further modes dotted.
 std::string mode_dash(int mode) { return mode == 0 ? "" : mode == 1 ? "7 4" : "2 3"; }
 
 std::string mode_name(int mode) {
   return "mode " + std::to_string(mode) +
-         (mode == 0 ? ", lower frequency" : mode == 1 ? ", higher frequency" : "");
+         (mode == 0   ? ", lower frequency"
+          : mode == 1 ? ", higher frequency"
+                      : "");
 }
 
 // A number to four significant digits: 128.2, 0.2694, 1.25e-05.
@@ -43,7 +48,8 @@ std::string ibpa_text(double ibpa_deg) { return "IBPA " + short_text(ibpa_deg) +
 std::vector<double> numbers(const Json& list) {
   std::vector<double> values;
   values.reserve(list.size());
-  for (const Json& value : list) values.push_back(value.is_number() ? value.get<double>() : kMissing);
+  for (const Json& value : list)
+    values.push_back(value.is_number() ? value.get<double>() : kMissing);
   return values;
 }
 
@@ -118,8 +124,7 @@ void draw_every_curve(const std::vector<double>& velocity, const std::vector<Swe
       panel->add_series(ibpa_text(ibpa_deg), {}, {}, SeriesStyle::kLine, colour(ibpa_deg));
     }
     for (int mode = 0; mode < most_modes(curves); ++mode) {
-      panel->add_series(mode_name(mode), {}, {}, SeriesStyle::kLine, kStyleColour,
-                        mode_dash(mode));
+      panel->add_series(mode_name(mode), {}, {}, SeriesStyle::kLine, kStyleColour, mode_dash(mode));
     }
   }
 }
@@ -177,7 +182,8 @@ void draw_critical_and_envelopes(const std::vector<double>& velocity,
         .add_series("mode " + std::to_string(mode) + ": range over all IBPAs", velocity,
                     envelope(of_mode, velocity.size(), &SweepCurve::frequency_hz, false),
                     SeriesStyle::kLine, "#999", dash)
-        .add_series("", velocity, envelope(of_mode, velocity.size(), &SweepCurve::frequency_hz, true),
+        .add_series("", velocity,
+                    envelope(of_mode, velocity.size(), &SweepCurve::frequency_hz, true),
                     SeriesStyle::kLine, "#999", dash);
   }
   for (const SweepCurve& curve : curves) {
@@ -198,13 +204,13 @@ void mark_flutter_and_divergence(const Json& response, PlotPanel& damping, PlotP
     std::string label = "flutter: U = " + short_text(velocity) + " m/s, " +
                         ibpa_text(flutter.at("ibpa_deg").get<double>());
     if (flutter.contains("label")) label += ", " + flutter["label"].get<std::string>();
-    damping.add_marker({velocity, flutter.at("damping_ratio").get<double>(), label,
-                        "flutter-point", kMarkColour});
-    frequency.add_marker({velocity, flutter.at("frequency_hz").get<double>(),
-                          "flutter: " + short_text(flutter.at("frequency_hz").get<double>()) +
-                              " Hz, k = " +
-                              short_text(flutter.at("reduced_frequency").get<double>()),
-                          "flutter-point", kMarkColour});
+    damping.add_marker(
+        {velocity, flutter.at("damping_ratio").get<double>(), label, "flutter-point", kMarkColour});
+    frequency.add_marker(
+        {velocity, flutter.at("frequency_hz").get<double>(),
+         "flutter: " + short_text(flutter.at("frequency_hz").get<double>()) +
+             " Hz, k = " + short_text(flutter.at("reduced_frequency").get<double>()),
+         "flutter-point", kMarkColour});
   }
   if (response.contains("divergence") && response["divergence"].is_object()) {
     const Json& divergence = response["divergence"];
@@ -215,6 +221,22 @@ void mark_flutter_and_divergence(const Json& response, PlotPanel& damping, PlotP
       panel->add_guide({PlotGuide::Axis::kX, velocity, label, kDivergenceColour});
     }
   }
+}
+
+// The damping axis over the data's range within +-kDampingWindow (zero always shown); the
+// panel's title says so when a curve leaves the window.
+void limit_damping_axis(const std::vector<SweepCurve>& curves, PlotPanel& damping) {
+  double low = 0.0, high = 0.0;
+  for (const SweepCurve& curve : curves) {
+    for (double value : curve.damping_ratio) {
+      if (!std::isfinite(value)) continue;
+      low = std::min(low, value);
+      high = std::max(high, value);
+    }
+  }
+  if (low >= -kDampingWindow && high <= kDampingWindow) return;
+  damping.y_limits = {std::max(low, -kDampingWindow), std::min(high, kDampingWindow)};
+  damping.title += ", ζ within ±" + short_text(kDampingWindow) + " shown";
 }
 
 }  // namespace
@@ -237,6 +259,7 @@ std::string flutter_plot_svg(const Json& response, const Json& request) {
   }
   damping.add_guide({PlotGuide::Axis::kY, 0.0, "zero damping", kStyleColour});
   mark_flutter_and_divergence(response, damping, frequency);
+  limit_damping_axis(curves, damping);
   return plot.render();
 }
 
@@ -271,9 +294,8 @@ std::string stability_plot_svg(const Json& response, const Json& request) {
   for (const std::string& word : extra) extra_words += (extra_words.empty() ? "" : ", ") + word;
 
   SvgPlot plot(case_title("Aeroelastic modes against IBPA", request, extra_words), 900, 300);
-  PlotPanel& damping =
-      plot.add_panel("Damping ratio of each mode against interblade phase angle",
-                     {"interblade phase angle β", "deg"}, {"damping ratio ζ", ""});
+  PlotPanel& damping = plot.add_panel("Damping ratio of each mode against interblade phase angle",
+                                      {"interblade phase angle β", "deg"}, {"damping ratio ζ", ""});
   PlotPanel& frequency = plot.add_panel("Frequency of each mode against interblade phase angle",
                                         {"interblade phase angle β", "deg"}, {"frequency f", "Hz"});
   const SeriesStyle style = static_cast<int>(ibpa.size()) <= kMostIbpasMarked
@@ -286,10 +308,10 @@ std::string stability_plot_svg(const Json& response, const Json& request) {
   }
   damping.add_guide({PlotGuide::Axis::kY, 0.0, "zero damping", kStyleColour});
   if (std::isfinite(least.damping)) {
-    damping.add_marker({least.ibpa, least.damping,
-                        "least damped: " + ibpa_text(least.ibpa) + ", ζ = " +
-                            short_text(least.damping),
-                        "least-damped-mode", kMarkColour});
+    damping.add_marker(
+        {least.ibpa, least.damping,
+         "least damped: " + ibpa_text(least.ibpa) + ", ζ = " + short_text(least.damping),
+         "least-damped-mode", kMarkColour});
     frequency.add_marker({least.ibpa, least.frequency,
                           "least damped: " + short_text(least.frequency) + " Hz",
                           "least-damped-mode", kMarkColour});

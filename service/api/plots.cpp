@@ -302,7 +302,8 @@ std::string fit_plot_svg(const nlohmann::json& document) {
                       {kCoefficientNames[c], ""},
                       {},
                       {},
-                      {}};
+                      {},
+                      std::nullopt};
       panel.add_series("Re (cascade)", k_samples, re, SeriesStyle::kMarkers, "#1f77b4")
           .add_series("Im (cascade)", k_samples, im, SeriesStyle::kMarkers, "#d62728")
           .add_series("Re (fit)", k_curve, fit_re, SeriesStyle::kLine, "#1f77b4")

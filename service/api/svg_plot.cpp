@@ -147,8 +147,8 @@ void render_guide(const PlotGuide& guide, const Scale& sx, const Scale& sy, std:
   const double at = vertical ? sx(guide.value) : sy(guide.value);
   svg += "<line x1=\"" + px(vertical ? at : sx.pixel_low) + "\" y1=\"" +
          px(vertical ? sy.pixel_low : at) + "\" x2=\"" + px(vertical ? at : sx.pixel_high) +
-         "\" y2=\"" + px(vertical ? sy.pixel_high : at) + "\" stroke=\"" + escape_xml(guide.colour) +
-         "\" stroke-width=\"1.2\" stroke-dasharray=\"5 3\"/>\n";
+         "\" y2=\"" + px(vertical ? sy.pixel_high : at) + "\" stroke=\"" +
+         escape_xml(guide.colour) + "\" stroke-width=\"1.2\" stroke-dasharray=\"5 3\"/>\n";
 }
 
 // A vertical guide's label near the top of the plot, the `row`-th of them one line lower; a
@@ -195,7 +195,7 @@ void render_panel(const PlotPanel& panel, int index, const Cell& cell, std::stri
   const double plot_top = top + kMarginTop;
   const double bottom = top + cell.height - kMarginBottom;
   const auto [x_min, x_max] = finite_range(panel, true);
-  const auto [y_min, y_max] = finite_range(panel, false);
+  const auto [y_min, y_max] = panel.y_limits.value_or(finite_range(panel, false));
   const AxisTicks x_ticks = nice_ticks(x_min, x_max, 8);
   const AxisTicks y_ticks = nice_ticks(y_min, y_max, 5);
   const Scale sx{x_ticks.values.front(), x_ticks.values.back(), left, right};
@@ -381,7 +381,8 @@ SvgPlot::SvgPlot(std::string title, int width, int panel_height, int columns)
       columns_(std::max(1, columns)) {}
 
 PlotPanel& SvgPlot::add_panel(std::string title, PlotAxis x_axis, PlotAxis y_axis) {
-  panels_.push_back({std::move(title), std::move(x_axis), std::move(y_axis), {}, {}, {}});
+  panels_.push_back(
+      {std::move(title), std::move(x_axis), std::move(y_axis), {}, {}, {}, std::nullopt});
   return panels_.back();
 }
 

@@ -5,8 +5,10 @@
 #pragma once
 
 #include <deque>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace indicial::service {
@@ -58,6 +60,8 @@ struct PlotPanel {
   std::vector<PlotSeries> series;
   std::vector<PlotGuide> guides;    // the axes' ranges include their values
   std::vector<PlotMarker> markers;  // the axes' ranges include their points
+  // The y axis covers this range instead of the data's; lines beyond it are clipped.
+  std::optional<std::pair<double, double>> y_limits;
 
   PlotPanel& add_series(std::string name, std::vector<double> x, std::vector<double> y,
                         SeriesStyle style = SeriesStyle::kLine, std::string colour = "",

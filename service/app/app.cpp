@@ -13,8 +13,8 @@
 #include "content_negotiation.h"
 #include "digests.h"
 #include "fit_service.h"
-#include "flutter_request.h"
 #include "flutter_report.h"
+#include "flutter_request.h"
 #include "forces_request.h"
 #include "html_page.h"
 #include "ids.h"
@@ -317,13 +317,12 @@ void Application::add_computation_route(const std::string& pattern,
 void Application::add_computation_route(
     const std::string& pattern,
     std::function<HttpResponse(const Json&, const AbandonCheck&)> answer) {
-  server_.add_route(
-      "POST", pattern,
-      computation_handler(pattern, [answer = std::move(answer)](const HttpRequest&,
-                                                                const Json& document,
-                                                                const AbandonCheck& client_gone) {
-        return answer(document, client_gone);
-      }));
+  server_.add_route("POST", pattern,
+                    computation_handler(pattern, [answer = std::move(answer)](
+                                                     const HttpRequest&, const Json& document,
+                                                     const AbandonCheck& client_gone) {
+                      return answer(document, client_gone);
+                    }));
 }
 
 void Application::add_negotiated_computation_route(
@@ -352,11 +351,10 @@ HttpHandler Application::computation_handler(
     const std::optional<ComputeSlots::Turn> turn = computations_.acquire(request.client_gone);
     if (!turn) {
       return with_header(
-          problem_response(503, "The service is busy: " +
-                                    std::to_string(computations_.running_limit()) +
-                                    " computations run and " +
-                                    std::to_string(computations_.waiting_limit()) +
-                                    " wait; try again later."),
+          problem_response(
+              503, "The service is busy: " + std::to_string(computations_.running_limit()) +
+                       " computations run and " + std::to_string(computations_.waiting_limit()) +
+                       " wait; try again later."),
           "Retry-After", std::to_string(options_.retry_after_s));
     }
     if (options_.computation_started) options_.computation_started();
@@ -395,24 +393,26 @@ void Application::add_routes() {
       });
   add_computation_route("/v1/fits", [this](const Json& request) { return create_fit(request); });
   add_document_route("/v1/jobs", [this](const Json& request) { return submit_job(request); });
-  add_negotiated_computation_route(
-      "/v1/stability", kPictureMediaTypes,
-      [this, &limits](const Json& request, const std::string& type) {
-        const Json document = stability_document(request, limits, store_.get());
-        if (type == "image/svg+xml") return svg_response(stability_plot_svg(document, request));
-        return json_response(200, document);
-      });
-  add_negotiated_computation_route(
-      "/v1/flutter", kFlutterMediaTypes,
-      [this, &limits](const Json& request, const std::string& type) {
-        const Json document = flutter_document(request, limits, store_.get());
-        if (type == "image/svg+xml") return svg_response(flutter_plot_svg(document, request));
-        if (type == "text/html") {
-          return html_response(
-              flutter_report_html(document, request, flutter_plot_svg(document, request)));
-        }
-        return json_response(200, document);
-      });
+  add_negotiated_computation_route("/v1/stability", kPictureMediaTypes,
+                                   [this, &limits](const Json& request, const std::string& type) {
+                                     const Json document =
+                                         stability_document(request, limits, store_.get());
+                                     if (type == "image/svg+xml")
+                                       return svg_response(stability_plot_svg(document, request));
+                                     return json_response(200, document);
+                                   });
+  add_negotiated_computation_route("/v1/flutter", kFlutterMediaTypes,
+                                   [this, &limits](const Json& request, const std::string& type) {
+                                     const Json document =
+                                         flutter_document(request, limits, store_.get());
+                                     if (type == "image/svg+xml")
+                                       return svg_response(flutter_plot_svg(document, request));
+                                     if (type == "text/html") {
+                                       return html_response(flutter_report_html(
+                                           document, request, flutter_plot_svg(document, request)));
+                                     }
+                                     return json_response(200, document);
+                                   });
   add_computation_route("/v1/forces", [this, &limits](const Json& request) {
     return json_response(200, forces_document(request, limits, store_.get()));
   });

@@ -87,8 +87,8 @@ std::string curves_section(const Json& response) {
       }
     }
     const Json& frequency = curve.at("frequency_hz");
-    rows.push_back({html_cell(curve.value("ibpa_deg", Json())), html_cell(curve.value("mode", Json())),
-                    html_cell(curve.value("label", Json())),
+    rows.push_back({html_cell(curve.value("ibpa_deg", Json())),
+                    html_cell(curve.value("mode", Json())), html_cell(curve.value("label", Json())),
                     html_cell(curve.value("bending_share", Json())),
                     html_cell(frequency.empty() ? Json() : frequency.front()),
                     std::isfinite(least) ? short_number(least) : "–", html_cell(at)});
@@ -107,7 +107,8 @@ std::string warnings_section(const Json& response) {
     if (!response.contains(key)) continue;
     for (const Json& warning : response[key]) items += html_warning(warning);
   }
-  return items.empty() ? "" : "<section>\n<h2>Warnings</h2>\n<ul>\n" + items + "</ul>\n</section>\n";
+  return items.empty() ? ""
+                       : "<section>\n<h2>Warnings</h2>\n<ul>\n" + items + "</ul>\n</section>\n";
 }
 
 }  // namespace
@@ -116,13 +117,14 @@ std::string flutter_report_html(const Json& response, const Json& request,
                                 const std::string& plot_svg) {
   const std::string words = rotor_case_words(request);
   std::string body = "<header>\n<nav>" + html_link("/", "indicial") +
-                     html_link("/v1/openapi.json", "API contract") + "</nav>\n<h1>Flutter sweep</h1>\n<p>" +
+                     html_link("/v1/openapi.json", "API contract") +
+                     "</nav>\n<h1>Flutter sweep</h1>\n<p>" +
                      escape_xml(words.empty() ? velocity_range(response)
                                               : words + ", " + velocity_range(response)) +
                      "</p>\n</header>\n";
   body += verdict_section(response);
-  body += "<section>\n<h2>V-g and V-f diagrams</h2>\n<figure>\n" + plot_svg +
-          "</figure>\n</section>\n";
+  body +=
+      "<section>\n<h2>V-g and V-f diagrams</h2>\n<figure>\n" + plot_svg + "</figure>\n</section>\n";
   body += points_section(response);
   body += curves_section(response);
   body += warnings_section(response);

@@ -23,8 +23,7 @@ using indicial::service::testing::SvgElement;
 namespace {
 
 Json flutter_example() {
-  std::ifstream file(std::string(INDICIAL_SOURCE_DIR) +
-                     "/clients/examples/flutter_reference.json");
+  std::ifstream file(std::string(INDICIAL_SOURCE_DIR) + "/clients/examples/flutter_reference.json");
   return Json::parse(file);
 }
 
@@ -62,8 +61,8 @@ TEST_CASE("POST /v1/flutter negotiates JSON, SVG, HTML or 406", "[flutter][plot]
   REQUIRE(document["divergence"].is_object());
 
   // image/svg+xml preferred over JSON, or reached through image/*.
-  for (const char* accept : {"image/svg+xml", "application/json;q=0.5, image/svg+xml",
-                             "image/*", "text/html;q=0.2, image/svg+xml;q=0.9"}) {
+  for (const char* accept : {"image/svg+xml", "application/json;q=0.5, image/svg+xml", "image/*",
+                             "text/html;q=0.2, image/svg+xml;q=0.9"}) {
     INFO(accept);
     const HttpResponse svg = post(running, "/v1/flutter", request, accept);
     REQUIRE(svg.status == 200);
@@ -105,8 +104,8 @@ TEST_CASE("POST /v1/flutter negotiates JSON, SVG, HTML or 406", "[flutter][plot]
         indicial::service::html_content_security_policy());
   CHECK(header(page, "X-Content-Type-Options") == "nosniff");
   CHECK(header(page, "Vary") == "Accept");
-  for (const char* text : {"Flutter at U = ", "<svg ", "flutter-point", "Divergence at U = ",
-                           "<h2>Request</h2>", "&quot;velocity&quot;"}) {
+  for (const char* text : {"Flutter at U = ", "<svg ", "flutter-point",
+                           "Divergence at U = ", "<h2>Request</h2>", "&quot;velocity&quot;"}) {
     CHECK(page.body.find(text) != std::string::npos);
   }
   CHECK(page.body.find("<script") == std::string::npos);
@@ -116,7 +115,8 @@ TEST_CASE("an Accept header taking none of the offered types gets 406 before any
           "[flutter][plot][app]") {
   RunningApp running;
   for (const char* route : {"/v1/flutter", "/v1/stability"}) {
-    for (const char* accept : {"image/png", "text/csv", "image/svg+xml;q=0, application/json;q=0"}) {
+    for (const char* accept :
+         {"image/png", "text/csv", "image/svg+xml;q=0, application/json;q=0"}) {
       INFO(route << " " << accept);
       // An empty body: the answer is 406 before the body is read.
       const HttpResponse refused = post(running, route, Json::object(), accept);
@@ -135,8 +135,7 @@ TEST_CASE("an Accept header taking none of the offered types gets 406 before any
   CHECK(post(running, "/v1/flutter", Json::object(), "image/svg+xml").status == 422);
 }
 
-TEST_CASE("POST /v1/stability as SVG marks the JSON answer's least-damped mode",
-          "[plot][app]") {
+TEST_CASE("POST /v1/stability as SVG marks the JSON answer's least-damped mode", "[plot][app]") {
   RunningApp running;
   const Json request = indicial::service::testing::stability_request();
   const HttpResponse json = post(running, "/v1/stability", request, "application/json");

@@ -50,11 +50,14 @@ Json small_sweep() {
                       {"damping_ratio", zeta},
                       {"reduced_frequency", Json::array()}});
   };
-  curve(0.0, 0, [](double U) { return 30.0 - 0.05 * U; }, [](double U) { return 0.04 - 2e-4 * U; });
-  curve(0.0, 1, [](double U) { return 60.0 + 0.02 * U; }, [](double) { return 0.05; });
-  curve(180.0, 0, [](double) { return 32.0; }, [](double) { return 0.03; });
-  curve(180.0, 1, [](double U) { return 70.0 - 0.3 * U; },
-        [](double U) { return 0.025 - 4e-4 * U; });
+  curve(
+      0.0, 0, [](double U) { return 30.0 - 0.05 * U; }, [](double U) { return 0.04 - 2e-4 * U; });
+  curve(
+      0.0, 1, [](double U) { return 60.0 + 0.02 * U; }, [](double) { return 0.05; });
+  curve(
+      180.0, 0, [](double) { return 32.0; }, [](double) { return 0.03; });
+  curve(
+      180.0, 1, [](double U) { return 70.0 - 0.3 * U; }, [](double U) { return 0.025 - 4e-4 * U; });
   return {{"velocity", velocity},
           {"curves", curves},
           {"flutter",
@@ -241,8 +244,9 @@ TEST_CASE("damping against IBPA marks the least-damped mode and zero damping", "
   Json request = rotor_request(4);
   request["flow"] = {{"velocity", 75.0}};
   const auto root = parse_svg(stability_plot_svg(stability_response(), request));
-  CHECK(texts_containing(*root, "Aeroelastic modes against IBPA: B = 4, stagger 30°, s/c 1, "
-                                "U = 75 m/s") == 1);
+  CHECK(texts_containing(*root,
+                         "Aeroelastic modes against IBPA: B = 4, stagger 30°, s/c 1, "
+                         "U = 75 m/s") == 1);
   const std::vector<DrawnPanel> panels = drawn_panels(*root);
   REQUIRE(panels.size() == 2);
   check_texts_inside(*root, panels);
@@ -275,4 +279,24 @@ TEST_CASE("damping against IBPA of a mistuned rotor adds the whole rotor's least
   REQUIRE(lines.size() == 2);  // zero damping and the mistuned rotor's least damping
   CHECK(lines[1]->number("y1") == Approx(panels[0].y.pixel(0.002)).margin(0.1));
   CHECK(texts_containing(*root, "mistuned rotor, least damped: ζ = 0.002") == 1);
+}
+
+TEST_CASE("the V-g panel shows damping within a window around zero", "[plot][flutter]") {
+  // An overdamped mode at -0.9 and a heavily damped one at 0.8 would flatten the crossing.
+  Json sweep = small_sweep();
+  sweep["curves"][1]["damping_ratio"][9] = -0.9;
+  sweep["curves"][2]["damping_ratio"][0] = 0.8;
+  const auto root = parse_svg(flutter_plot_svg(sweep, rotor_request(2)));
+  CHECK(texts_containing(*root, "(V-g), ζ within ±0.3 shown") == 1);
+  const std::vector<DrawnPanel> panels = drawn_panels(*root);
+  REQUIRE(panels.size() == 2);
+  CHECK(panels[0].y.value0 == Approx(-0.3));  // the lowest and highest ticks
+  CHECK(panels[0].y.value1 == Approx(0.3));
+  const SvgElement& dot = *marked(panels[0], "flutter-point").at(0)->all("circle").at(0);
+  CHECK(dot.number("cy") == Approx(panels[0].y.pixel(0.0)).margin(0.1));
+  // Without such modes the axis is the data's, -0.015 (IBPA 180 deg, mode 1 at 100 m/s) to
+  // 0.05 (IBPA 0 deg, mode 1), ticked every 0.01.
+  const std::vector<DrawnPanel> plain =
+      drawn_panels(*parse_svg(flutter_plot_svg(small_sweep(), {})));
+  CHECK(plain[0].y.value1 == Approx(0.05));
 }

@@ -106,9 +106,9 @@ void damping_against_ibpa(const std::string& folder) {
   const service::Limits limits;
   json rotor36 = example("stability_reference");
   rotor36["blades"] = 36;
-  write(folder + "/damping_against_ibpa.svg",
-        service::stability_plot_svg(service::stability_document(rotor36, limits, nullptr),
-                                    rotor36));
+  write(
+      folder + "/damping_against_ibpa.svg",
+      service::stability_plot_svg(service::stability_document(rotor36, limits, nullptr), rotor36));
 
   std::printf("### Tuned reference rotor (B = 4): aeroelastic modes\n\n");
   std::printf("| IBPA | frequency [Hz] | damping ratio | decay time [s] |\n|---|---|---|---|\n");
