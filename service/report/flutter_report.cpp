@@ -1,6 +1,7 @@
 #include "flutter_report.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <vector>
 
@@ -48,12 +49,34 @@ std::string verdict_section(const Json& response) {
   return html + "</p>\n</section>\n";
 }
 
-// Every field of `object` but `skip` as a row, nested objects flattened with a dot.
+// A complex number {"re", "im"} as "re + im j", four significant digits.
+std::string complex_text(const Json& value) {
+  const double im = value.value("im", 0.0);
+  return short_number(value.value("re", 0.0)) + (im < 0 ? " − " : " + ") +
+         short_number(std::abs(im)) + " j";
+}
+
+// A bracket [low, high] to nine significant digits: its width is what it says.
+std::string bracket_text(const Json& value) {
+  std::string text;
+  for (const Json& end : value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.9g", end.is_number() ? end.get<double>() : NAN);
+    text += (text.empty() ? "" : " – ") + std::string(buffer);
+  }
+  return text;
+}
+
+// Every field of `object` as a row, nested objects flattened with a dot.
 void add_rows(const Json& object, const std::string& prefix,
               std::vector<std::vector<std::string>>& rows) {
   for (const auto& [name, value] : object.items()) {
-    if (value.is_object() && name != "eigenvalue") {
+    if (name == "eigenvalue" && value.is_object()) {
+      rows.push_back({escape_xml(prefix + name + " [1/s]"), complex_text(value)});
+    } else if (value.is_object()) {
       add_rows(value, prefix + name + ".", rows);
+    } else if (name == "bracket" && value.is_array()) {
+      rows.push_back({escape_xml(prefix + name + " [m/s]"), bracket_text(value)});
     } else {
       rows.push_back({escape_xml(prefix + name), html_cell(value)});
     }

@@ -151,15 +151,21 @@ def main():
     for name, job_id in jobs.items():
         check_svg("job_" + name, request(f"/v1/jobs/{job_id}/plot.svg")[2].decode())
     check_svg("fit", request(f"/v1/fits/{fit_id}/plot.svg")[2].decode())
-    # The pictures of a flutter sweep and of a stability analysis, and the sweep's page (a POST
-    # answer, so loaded from a file).
+    # The pictures of a flutter sweep and of a stability analysis, and the sweep's page: a POST
+    # answer, so loaded from a file, under its Content-Security-Policy as a meta element (which
+    # cannot carry frame-ancestors).
     svg = "image/svg+xml"
     check_svg("flutter", request("/v1/flutter", example("flutter_reference"), svg)[2].decode())
     check_svg("stability",
               request("/v1/stability", example("stability_reference"), svg)[2].decode())
+    _, headers, page = request("/v1/flutter", example("flutter_reference"), "text/html")
+    policy = "; ".join(d for d in headers["Content-Security-Policy"].split("; ")
+                       if not d.startswith("frame-ancestors"))
     flutter_page = os.path.join(WORK, "flutter.html")
-    with open(flutter_page, "wb") as file:
-        file.write(request("/v1/flutter", example("flutter_reference"), "text/html")[2])
+    with open(flutter_page, "w") as file:
+        file.write(page.decode().replace(
+            "<head>\n", f'<head>\n<meta http-equiv="Content-Security-Policy" content="{policy}">\n',
+            1))
 
     check_page("index", "/", ["Recent jobs", "Recent fits", jobs["tuned"], fit_id])
     check_page("job_tuned", f"/v1/jobs/{jobs['tuned']}/report.html",
