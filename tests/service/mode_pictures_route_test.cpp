@@ -104,8 +104,8 @@ TEST_CASE("POST /v1/flutter negotiates JSON, SVG, HTML or 406", "[flutter][plot]
         indicial::service::html_content_security_policy());
   CHECK(header(page, "X-Content-Type-Options") == "nosniff");
   CHECK(header(page, "Vary") == "Accept");
-  for (const char* text : {"Flutter at U = ", "<svg ", "flutter-point",
-                           "Divergence at U = ", "<h2>Request</h2>", "&quot;velocity&quot;"}) {
+  for (const char* text : {"Flutter at U = ", "<svg ", "flutter-point", "Divergence at U = ",
+                           "<h2>Request</h2>", "&quot;velocity&quot;", "bracket [m/s]"}) {
     CHECK(page.body.find(text) != std::string::npos);
   }
   CHECK(page.body.find("<script") == std::string::npos);
