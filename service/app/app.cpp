@@ -393,26 +393,23 @@ void Application::add_routes() {
       });
   add_computation_route("/v1/fits", [this](const Json& request) { return create_fit(request); });
   add_document_route("/v1/jobs", [this](const Json& request) { return submit_job(request); });
-  add_negotiated_computation_route("/v1/stability", kPictureMediaTypes,
-                                   [this, &limits](const Json& request, const std::string& type) {
-                                     const Json document =
-                                         stability_document(request, limits, store_.get());
-                                     if (type == "image/svg+xml")
-                                       return svg_response(stability_plot_svg(document, request));
-                                     return json_response(200, document);
-                                   });
-  add_negotiated_computation_route("/v1/flutter", kFlutterMediaTypes,
-                                   [this, &limits](const Json& request, const std::string& type) {
-                                     const Json document =
-                                         flutter_document(request, limits, store_.get());
-                                     if (type == "image/svg+xml")
-                                       return svg_response(flutter_plot_svg(document, request));
-                                     if (type == "text/html") {
-                                       return html_response(flutter_report_html(
-                                           document, request, flutter_plot_svg(document, request)));
-                                     }
-                                     return json_response(200, document);
-                                   });
+  // JSON, or the picture (or, for the sweep, the page) of the same document.
+  const auto stability = [this, &limits](const Json& request, const std::string& type) {
+    const Json document = stability_document(request, limits, store_.get());
+    if (type == "image/svg+xml") return svg_response(stability_plot_svg(document, request));
+    return json_response(200, document);
+  };
+  add_negotiated_computation_route("/v1/stability", kPictureMediaTypes, stability);
+  const auto flutter = [this, &limits](const Json& request, const std::string& type) {
+    const Json document = flutter_document(request, limits, store_.get());
+    if (type == "image/svg+xml") return svg_response(flutter_plot_svg(document, request));
+    if (type == "text/html") {
+      return html_response(
+          flutter_report_html(document, request, flutter_plot_svg(document, request)));
+    }
+    return json_response(200, document);
+  };
+  add_negotiated_computation_route("/v1/flutter", kFlutterMediaTypes, flutter);
   add_computation_route("/v1/forces", [this, &limits](const Json& request) {
     return json_response(200, forces_document(request, limits, store_.get()));
   });
