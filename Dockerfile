@@ -55,7 +55,7 @@ EXPOSE 8080
 
 STOPSIGNAL SIGTERM
 HEALTHCHECK --interval=30s --timeout=5s --start-period=10s --retries=3 \
-  CMD ["/usr/local/bin/indicial", "healthcheck", "--url", "http://127.0.0.1:8080"]
+  CMD ["/usr/local/bin/indicial", "healthcheck"]
 
 ENTRYPOINT ["/usr/local/bin/indicial"]
 CMD ["serve", "--host", "0.0.0.0", "--port", "8080", "--db", "/var/lib/indicial/indicial.db"]

@@ -3,6 +3,7 @@
 # Usage: get_fit.sh FIT_ID
 set -euo pipefail
 URL="${INDICIAL_URL:-http://127.0.0.1:8080}"
+. "$(dirname "$0")/token_args.sh"
 : "${1:?fit id required}"
-curl -sS --fail-with-body "$URL/v1/fits/$1"
+curl -sS --fail-with-body "${TOKEN_ARGS[@]}" "$URL/v1/fits/$1"
 echo

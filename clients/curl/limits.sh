@@ -3,5 +3,6 @@
 # Usage: limits.sh
 set -euo pipefail
 URL="${INDICIAL_URL:-http://127.0.0.1:8080}"
-curl -sS --fail-with-body "$URL/v1/limits"
+. "$(dirname "$0")/token_args.sh"
+curl -sS --fail-with-body "${TOKEN_ARGS[@]}" "$URL/v1/limits"
 echo

@@ -3,4 +3,5 @@
 # Usage: metrics.sh
 set -euo pipefail
 URL="${INDICIAL_URL:-http://127.0.0.1:8080}"
-curl -sS --fail-with-body "$URL/metrics"
+. "$(dirname "$0")/token_args.sh"
+curl -sS --fail-with-body "${TOKEN_ARGS[@]}" "$URL/metrics"

@@ -24,7 +24,8 @@ As a command line tool (request documents as in clients/examples, "-" reads stdi
     indicial-client plot JOB_ID -o plot.svg
     indicial-client health
 
-The default URL is $INDICIAL_URL, else http://127.0.0.1:8080. Documents are printed as
+The default URL is $INDICIAL_URL, else http://127.0.0.1:8080; $INDICIAL_TOKEN, when set, is sent
+as the API token (Authorization: Bearer). Documents are printed as
 compact JSON (--pretty indents them). While `march --wait` waits, a progress line is drawn
 on stderr when it is a terminal. Errors from the service (RFC 9457 problem documents) are
 printed to stderr and the exit status is 1; a closed output pipe ends the command quietly
@@ -103,8 +104,10 @@ def _problem_from(status, reason, content_type, body):
 class Client:
     """One method per route of the service; JSON documents in and out as dicts."""
 
-    def __init__(self, base_url=None, timeout=60.0, sleep=time.sleep):
+    def __init__(self, base_url=None, timeout=60.0, sleep=time.sleep, token=None):
         self.base_url = (base_url or os.environ.get("INDICIAL_URL") or DEFAULT_URL).rstrip("/")
+        # The API token sent as "Authorization: Bearer ..." when the service takes tokens.
+        self.token = token or os.environ.get("INDICIAL_TOKEN") or None
         self.timeout = timeout
         self._sleep = sleep
 
@@ -118,6 +121,8 @@ class Client:
         """Returns (status, headers, body bytes); raises ProblemError on 4xx/5xx."""
         data = None
         headers = {"Accept": accept}
+        if self.token:
+            headers["Authorization"] = "Bearer " + self.token
         if body is not None:
             data = json.dumps(body).encode("utf-8")
             headers["Content-Type"] = "application/json"

@@ -22,6 +22,7 @@ import unittest
 import zipfile
 from contextlib import redirect_stderr, redirect_stdout
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from unittest import mock
 
 import indicial_client
 from indicial_client import Client, ProblemError
@@ -174,6 +175,8 @@ class StubService(BaseHTTPRequestHandler):
                             "timing": {"march_seconds": 0.0, "steps": 1}})
         elif self.path == "/v1/jobs/j1/plot.svg":
             self.send_raw(200, b"<svg/>", "image/svg+xml")
+        elif self.path == "/v1/whoami":
+            self.send(200, {"authorization": self.headers["Authorization"]})
         elif self.path.split("?")[0] == "/v1/jobs":
             self.send(200, {"items": [self.job("succeeded")] * 3, "next_cursor": self.path})
         else:
@@ -202,6 +205,16 @@ class StubServiceTest(unittest.TestCase):
         finished = self.client.wait(job["id"], timeout=60)
         self.assertEqual(finished["status"], "succeeded")
         self.assertEqual(self.sleeps, [3.0, 3.0])
+
+    def test_the_token_is_sent_as_bearer_only_when_set(self):
+        def sent(**token):
+            client = Client(self.url, timeout=5, **token)
+            return json.loads(client.request("GET", "/v1/whoami")[2])["authorization"]
+        with mock.patch.dict(os.environ, {"INDICIAL_TOKEN": ""}):
+            self.assertIsNone(sent())
+            self.assertEqual(sent(token="s3cret"), "Bearer s3cret")
+        with mock.patch.dict(os.environ, {"INDICIAL_TOKEN": "from-env"}):
+            self.assertEqual(sent(), "Bearer from-env")
 
     def test_wait_gives_up_at_the_timeout(self):
         with self.assertRaises(TimeoutError):

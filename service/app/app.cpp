@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "access_policy.h"
 #include "coefficients_request.h"
 #include "content_negotiation.h"
 #include "digests.h"
@@ -272,6 +273,10 @@ Application::Application(AppOptions options, const SchemaValidator& schemas, Job
     return without_internal_text(options_.runner.log, [&] { return march(request, progress); });
   };
   runner_ = std::make_unique<JobRunner>(*store_, std::move(guarded), options_.runner);
+  if (options_.tokens) {
+    server_.set_gate([policy = AccessPolicy(*options_.tokens, options_.metrics_need_admin)](
+                         HttpRequest& request) { return policy.admit(request); });
+  }
   for (const char* cache : {"hit", "miss"}) count_fit_request(server_.metrics(), cache, 0.0);
   count_abandoned_computations(server_.metrics(), 0.0);
   add_routes();
@@ -298,12 +303,13 @@ void Application::stop() {
   running_ = false;
 }
 
-void Application::add_document_route(const std::string& pattern,
-                                     std::function<HttpResponse(const Json&)> answer) {
+void Application::add_document_route(
+    const std::string& pattern,
+    std::function<HttpResponse(const HttpRequest&, const Json&)> answer) {
   request_schema_name(schemas_.document(), pattern);  // throws now if the route has no schema
   server_.add_route("POST", pattern,
                     answering_request_errors([this, pattern, answer](const HttpRequest& request) {
-                      return answer(read_document(request, pattern));
+                      return answer(request, read_document(request, pattern));
                     }));
 }
 
@@ -393,7 +399,9 @@ void Application::add_routes() {
         return json_response(200, coefficients_document(request, limits, client_gone));
       });
   add_computation_route("/v1/fits", [this](const Json& request) { return create_fit(request); });
-  add_document_route("/v1/jobs", [this](const Json& request) { return submit_job(request); });
+  add_document_route("/v1/jobs", [this](const HttpRequest& request, const Json& document) {
+    return submit_job(request, document);
+  });
   // JSON, or the picture (or, for the sweep, the page) of the same document.
   const auto stability = [this, &limits](const Json& request, const std::string& type) {
     const Json document = stability_document(request, limits, store_.get());
@@ -448,7 +456,7 @@ void Application::add_routes() {
   route("GET", "/v1/openapi.json",
         [this](const HttpRequest&) { return json_response(200, schemas_.document()); });
   route("GET", "/metrics", [this](const HttpRequest&) { return metrics(); });
-  route("GET", "/", [this](const HttpRequest&) { return index_page(); });
+  route("GET", "/", [this](const HttpRequest& request) { return index_page(request); });
   route("GET", "/v1/jobs/{id}/report.html",
         [this](const HttpRequest& request) { return get_job_report(request); });
   route("GET", "/v1/fits/{id}/report.html",
@@ -494,13 +502,15 @@ HttpResponse Application::get_fit_plot(const HttpRequest& request) const {
 
 // --- jobs -----------------------------------------------------------------------------------
 
-HttpResponse Application::submit_job(const Json& request) {
-  check_job_request(request, options_.limits, store_.get());
+HttpResponse Application::submit_job(const HttpRequest& request, const Json& document) {
+  check_job_request(document, options_.limits, store_.get());
+  const std::string& caller = request.caller.name;
   std::optional<Job> job;
   {
     std::lock_guard lock(submission_mutex_);
     if (store_->count_jobs_with_status(JobStatus::kQueued) < options_.limits.max_queued_jobs) {
-      job = store_->create_job(new_job_id(), request.dump());
+      job = store_->create_job(new_job_id(), document.dump(),
+                               caller.empty() ? std::nullopt : std::optional(caller));
     }
   }
   if (!job) {
@@ -517,13 +527,26 @@ HttpResponse Application::submit_job(const Json& request) {
 HttpResponse Application::list_jobs(const HttpRequest& request) const {
   return list_page<Job>(
       request,
-      [this](const PageRequest& page) { return store_->list_jobs(page.cursor, page.limit); },
+      [&](const PageRequest& page) { return visible_jobs(request, page.cursor, page.limit); },
       [](const Job& job) -> std::optional<Json> { return job_document(job); });
+}
+
+std::optional<Job> Application::visible_job(const HttpRequest& request,
+                                            const std::string& id) const {
+  std::optional<Job> job = store_->get_job(id);
+  if (job && !request.caller.admin && job->owner != request.caller.name) return std::nullopt;
+  return job;
+}
+
+Page<Job> Application::visible_jobs(const HttpRequest& request,
+                                    const std::optional<std::string>& cursor, int limit) const {
+  return store_->list_jobs(
+      cursor, limit, request.caller.admin ? std::nullopt : std::optional(request.caller.name));
 }
 
 HttpResponse Application::get_job(const HttpRequest& request) const {
   const std::string id = request.path_param("id");
-  const std::optional<Job> job = store_->get_job(id);
+  const std::optional<Job> job = visible_job(request, id);
   if (!job) return not_found("job " + id);
   HttpResponse response = json_response(200, job_document(*job));
   if (is_unfinished(job->status)) {
@@ -532,8 +555,9 @@ HttpResponse Application::get_job(const HttpRequest& request) const {
   return response;
 }
 
-Application::FinishedResult Application::finished_result(const std::string& job_id) const {
-  const std::optional<Job> job = store_->get_job(job_id);
+Application::FinishedResult Application::finished_result(const HttpRequest& request) const {
+  const std::string job_id = request.path_param("id");
+  const std::optional<Job> job = visible_job(request, job_id);
   if (!job) return {std::nullopt, not_found("job " + job_id)};
   std::optional<JobResult> result =
       job->status == JobStatus::kSucceeded ? store_->get_result(job_id) : std::nullopt;
@@ -549,7 +573,7 @@ Application::FinishedResult Application::finished_result(const std::string& job_
 }
 
 HttpResponse Application::get_job_result(const HttpRequest& request) const {
-  FinishedResult finished = finished_result(request.path_param("id"));
+  FinishedResult finished = finished_result(request);
   if (!finished.result) return finished.problem;
   const std::optional<std::string> type =
       negotiate_media_type(request.header("Accept"), kResultMediaTypes);
@@ -577,7 +601,7 @@ HttpResponse Application::get_job_result(const HttpRequest& request) const {
 }
 
 HttpResponse Application::get_job_plot(const HttpRequest& request) const {
-  const FinishedResult finished = finished_result(request.path_param("id"));
+  const FinishedResult finished = finished_result(request);
   if (!finished.result) return finished.problem;
   const std::string job_id = request.path_param("id");
   return conditional(request, strong_etag("plot.svg " + finished.result->etag),
@@ -599,6 +623,7 @@ std::string Application::cached_job_plot(const std::string& job_id, const JobRes
 
 HttpResponse Application::cancel_job(const HttpRequest& request) {
   const std::string id = request.path_param("id");
+  if (!visible_job(request, id)) return not_found("job " + id);
   const JobTransition transition = store_->cancel_job(id);
   if (!transition.job) return not_found("job " + id);
   if (!transition.changed) {

@@ -12,9 +12,11 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "access_tokens.h"
 #include "compute_slots.h"
 #include "http_server.h"
 #include "indicial/abandon.h"
@@ -41,6 +43,10 @@ struct AppOptions {
   // Called on the HTTP thread when a synchronous computation gets its turn, before it runs
   // (an observer for tests and instrumentation; none by default).
   std::function<void()> computation_started;
+  // The API tokens requests must bring (access_policy.h); none: every request is let in, as
+  // made by an admin without a name.
+  std::optional<TokenTable> tokens;
+  bool metrics_need_admin = false;  // with tokens: GET /metrics needs the admin role
 };
 
 class Application {
@@ -75,8 +81,9 @@ class Application {
   void add_routes();
   // Adds a POST route whose JSON body is read and validated against the schema the OpenAPI
   // document names for it before `answer` gets it.
-  void add_document_route(const std::string& pattern,
-                          std::function<HttpResponse(const nlohmann::json&)> answer);
+  void add_document_route(
+      const std::string& pattern,
+      std::function<HttpResponse(const HttpRequest&, const nlohmann::json&)> answer);
   nlohmann::json read_document(const HttpRequest& request, const std::string& route) const;
   // A document route whose answer is a heavy computation: it runs when a ComputeSlots turn is
   // free, and not at all (503) when the pool is full or the client left while it waited. An
@@ -103,7 +110,7 @@ class Application {
   HttpResponse list_fits(const HttpRequest& request) const;
   HttpResponse get_fit(const HttpRequest& request) const;
   HttpResponse get_fit_plot(const HttpRequest& request) const;
-  HttpResponse submit_job(const nlohmann::json& request);
+  HttpResponse submit_job(const HttpRequest& request, const nlohmann::json& document);
   HttpResponse list_jobs(const HttpRequest& request) const;
   HttpResponse get_job(const HttpRequest& request) const;
   HttpResponse get_job_result(const HttpRequest& request) const;
@@ -113,15 +120,21 @@ class Application {
   HttpResponse cancel_job(const HttpRequest& request);
   // The HTML pages (report_routes.cpp): GET /, /v1/jobs/{id}/report.html,
   // /v1/fits/{id}/report.html.
-  HttpResponse index_page() const;
+  HttpResponse index_page(const HttpRequest& request) const;
   HttpResponse get_job_report(const HttpRequest& request) const;
   HttpResponse get_fit_report(const HttpRequest& request) const;
   HttpResponse health() const;
   HttpResponse metrics();
 
-  // The stored result of a succeeded job, or the 404/409 problem to answer instead.
+  // The job `id` if the caller of `request` may see it: its owner or an admin.
+  std::optional<Job> visible_job(const HttpRequest& request, const std::string& id) const;
+  // The jobs the caller of `request` may see, newest first.
+  Page<Job> visible_jobs(const HttpRequest& request, const std::optional<std::string>& cursor,
+                         int limit) const;
+  // The stored result of a succeeded job the caller may see, or the 404/409 problem to answer
+  // instead.
   struct FinishedResult;
-  FinishedResult finished_result(const std::string& job_id) const;
+  FinishedResult finished_result(const HttpRequest& request) const;
 
   AppOptions options_;
   const SchemaValidator& schemas_;

@@ -16,15 +16,15 @@ namespace {
 constexpr int kIndexRows = 20;  // jobs and fits listed on the index, newest first
 }
 
-HttpResponse Application::index_page() const {
-  return html_response(index_html(store_->list_jobs(std::nullopt, kIndexRows).items,
+HttpResponse Application::index_page(const HttpRequest& request) const {
+  return html_response(index_html(visible_jobs(request, std::nullopt, kIndexRows).items,
                                   store_->list_fits(std::nullopt, kIndexRows).items,
                                   INDICIAL_VERSION));
 }
 
 HttpResponse Application::get_job_report(const HttpRequest& request) const {
   const std::string id = request.path_param("id");
-  const std::optional<Job> job = store_->get_job(id);
+  const std::optional<Job> job = visible_job(request, id);
   if (!job) return problem_response(404, "There is no job " + id + ".");
   const std::optional<JobResult> result =
       job->status == JobStatus::kSucceeded ? store_->get_result(id) : std::nullopt;

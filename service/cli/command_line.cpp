@@ -94,6 +94,8 @@ const std::map<std::string, DocumentCommand>& document_commands() {
 
 void print_usage(std::ostream& out) {
   out << "usage: indicial serve [--host H] [--port P] [--db PATH] [--threads N] [--workers N]\n"
+         "                      [--tokens FILE [--metrics-auth]] [--cors-origin ORIGIN]...\n"
+         "                      [--tls-cert FILE --tls-key FILE]\n"
          "       indicial healthcheck [--url URL]\n"
          "       indicial <command> [--input FILE] [--db PATH]\n"
          "commands (request JSON on stdin or --input, response JSON on stdout):\n";

@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "access_tokens.h"
 #include "app.h"
 #include "database_lock.h"
 #include "http_server.h"
@@ -30,20 +31,45 @@ std::string environment_or(const char* variable, const std::string& fallback) {
   return value != nullptr && *value != '\0' ? std::string(value) : fallback;
 }
 
-// `--flag value` pairs, each flag one of `known`; nullopt (with a message) otherwise.
-std::optional<std::map<std::string, std::string>> parse_flags(
-    const std::string& command, const std::vector<std::string>& args,
-    const std::vector<std::string>& known) {
-  std::map<std::string, std::string> flags;
-  for (std::size_t i = 0; i < args.size(); i += 2) {
-    const bool is_known = std::find(known.begin(), known.end(), args[i]) != known.end();
-    if (!is_known || i + 1 >= args.size()) {
+using Flags = std::multimap<std::string, std::string>;
+
+// `--flag value` pairs, each flag one of `known`, and value-less `switches` (kept with the value
+// ""); a flag may be repeated. nullopt (with a message) otherwise.
+std::optional<Flags> parse_flags(const std::string& command, const std::vector<std::string>& args,
+                                 const std::vector<std::string>& known,
+                                 const std::vector<std::string>& switches = {}) {
+  Flags flags;
+  const auto listed = [](const std::vector<std::string>& names, const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+  };
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (listed(switches, args[i])) {
+      flags.emplace(args[i], "");
+      continue;
+    }
+    if (!listed(known, args[i]) || i + 1 >= args.size()) {
       std::cerr << "indicial " << command << ": unknown or incomplete option '" << args[i] << "'\n";
       return std::nullopt;
     }
-    flags[args[i]] = args[i + 1];
+    flags.emplace(args[i], args[i + 1]);
+    ++i;
   }
   return flags;
+}
+
+// The values of a flag given as a comma-separated list, e.g. in an environment variable.
+std::vector<std::string> comma_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t end = std::min(text.find(',', begin), text.size());
+    std::string item = text.substr(begin, end - begin);
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if (!item.empty()) items.push_back(item);
+    begin = end + 1;
+  }
+  return items;
 }
 
 // `text` as an integer in [minimum, maximum]; throws std::invalid_argument naming `what`.
@@ -62,7 +88,7 @@ int bounded_integer(const std::string& what, const std::string& text, int minimu
   return static_cast<int>(value);
 }
 
-AppOptions serve_options(const std::map<std::string, std::string>& flags) {
+AppOptions serve_options(const Flags& flags) {
   const auto flag = [&](const std::string& name, const std::string& fallback) {
     const auto it = flags.find(name);
     return it == flags.end() ? fallback : it->second;
@@ -84,6 +110,29 @@ AppOptions serve_options(const std::map<std::string, std::string>& flags) {
       bounded_integer("--waiting-computations", flag("--waiting-computations", "32"), 0, 4096));
   options.database = flag("--db", environment_or("INDICIAL_DB", "var/indicial.db"));
   options.limits = Limits::from_environment();
+  const std::string tokens = flag("--tokens", environment_or("INDICIAL_TOKENS_FILE", ""));
+  if (!tokens.empty()) {
+    try {
+      options.tokens = TokenTable::read_file(tokens);
+    } catch (const std::runtime_error& error) {
+      throw std::invalid_argument("--tokens " + tokens + ": " + error.what());
+    }
+  }
+  options.metrics_need_admin = flags.count("--metrics-auth") != 0;
+  if (options.metrics_need_admin && !options.tokens) {
+    throw std::invalid_argument("--metrics-auth needs --tokens (or INDICIAL_TOKENS_FILE)");
+  }
+  const auto [first_origin, last_origin] = flags.equal_range("--cors-origin");
+  for (auto it = first_origin; it != last_origin; ++it) {
+    options.server.cors_origins.push_back(it->second);
+  }
+  if (first_origin == last_origin) {
+    options.server.cors_origins = comma_list(environment_or("INDICIAL_CORS_ORIGINS", ""));
+  }
+  options.server.tls_certificate_file = flag("--tls-cert", environment_or("INDICIAL_TLS_CERT", ""));
+  options.server.tls_key_file = flag("--tls-key", environment_or("INDICIAL_TLS_KEY", ""));
+  std::string error;
+  if (!options.server.is_valid(&error)) throw std::invalid_argument(error);
   return options;
 }
 
@@ -132,10 +181,11 @@ int run_serve(const std::vector<std::string>& args) {
   sigaddset(&stop_signals, SIGINT);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
-  const auto flags =
-      parse_flags("serve", args,
-                  {"--host", "--port", "--db", "--threads", "--workers", "--computations",
-                   "--waiting-computations", "--shutdown-timeout"});
+  const auto flags = parse_flags("serve", args,
+                                 {"--host", "--port", "--db", "--threads", "--workers",
+                                  "--computations", "--waiting-computations", "--shutdown-timeout",
+                                  "--tokens", "--cors-origin", "--tls-cert", "--tls-key"},
+                                 {"--metrics-auth"});
   if (!flags) return 2;
   AppOptions options;
   std::chrono::seconds shutdown_deadline{0};
@@ -155,9 +205,15 @@ int run_serve(const std::vector<std::string>& args) {
     const SchemaValidator& schemas = SchemaValidator::published();
     Application application(options, schemas);
     const int port = application.start();
-    std::cerr << "indicial: listening on http://" << options.server.host << ":" << port
-              << " (database " << options.database << ", " << options.server.threads
-              << " HTTP threads, " << options.runner.workers << " job workers)" << std::endl;
+    const bool https = !options.server.tls_certificate_file.empty();
+    std::cerr << "indicial: listening on " << (https ? "https://" : "http://")
+              << options.server.host << ":" << port << " (database " << options.database << ", "
+              << options.server.threads << " HTTP threads, " << options.runner.workers
+              << " job workers)" << std::endl;
+    if (options.tokens) {
+      std::cerr << "indicial: requests need one of " << options.tokens->size() << " API tokens"
+                << (options.metrics_need_admin ? ", /metrics an admin token" : "") << std::endl;
+    }
     int received = 0;
     sigwait(&stop_signals, &received);
     std::cerr << "indicial: " << signal_name(received)
@@ -174,9 +230,10 @@ int run_serve(const std::vector<std::string>& args) {
 int run_healthcheck(const std::vector<std::string>& args) {
   const auto flags = parse_flags("healthcheck", args, {"--url"});
   if (!flags) return 2;
+  const std::string scheme = environment_or("INDICIAL_TLS_CERT", "").empty() ? "http" : "https";
   std::string url = flags->count("--url") != 0
-                        ? flags->at("--url")
-                        : "http://127.0.0.1:" + environment_or("INDICIAL_PORT", "8080");
+                        ? flags->find("--url")->second
+                        : scheme + "://127.0.0.1:" + environment_or("INDICIAL_PORT", "8080");
   while (!url.empty() && url.back() == '/') url.pop_back();
   const std::optional<int> status = http_get_status(url + "/v1/health", kHealthcheckTimeout);
   if (status == 200) return 0;

@@ -10,14 +10,15 @@ namespace indicial::service {
 AccessLog::AccessLog(std::ostream* out) : out_(out) {}
 
 std::string AccessLog::format(const AccessRecord& record) {
-  const nlohmann::json line = {{"time", rfc3339_utc(record.time)},
-                               {"request_id", record.request_id},
-                               {"method", record.method},
-                               {"path", record.path},
-                               {"route", record.route},
-                               {"status", record.status},
-                               {"duration_ms", std::round(record.duration_ms * 1000.0) / 1000.0},
-                               {"bytes", record.bytes}};
+  nlohmann::json line = {{"time", rfc3339_utc(record.time)},
+                         {"request_id", record.request_id},
+                         {"method", record.method},
+                         {"path", record.path},
+                         {"route", record.route},
+                         {"status", record.status},
+                         {"duration_ms", std::round(record.duration_ms * 1000.0) / 1000.0},
+                         {"bytes", record.bytes}};
+  if (!record.caller.empty()) line["caller"] = record.caller;
   return line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 

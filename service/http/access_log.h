@@ -20,6 +20,7 @@ struct AccessRecord {
   int status = 0;
   double duration_ms = 0.0;  // from the request head being read to the response being written
   std::uint64_t bytes = 0;   // response body size
+  std::string caller;        // the name of the caller's token, "" when none (never the token)
 };
 
 class AccessLog {
@@ -28,7 +29,7 @@ class AccessLog {
   explicit AccessLog(std::ostream* out);
 
   // {"time":"2024-05-01T12:00:00.123Z","request_id":..,"method":..,"path":..,"route":..,
-  //  "status":..,"duration_ms":..,"bytes":..}
+  //  "status":..,"duration_ms":..,"bytes":..}, and "caller":.. when the record names one
   static std::string format(const AccessRecord& record);
 
   // Appends one line; safe to call from several threads.

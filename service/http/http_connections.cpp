@@ -62,6 +62,7 @@ struct ConnectionServer::Connection {
     address_of(sock, true, client, client_port);
   }
   ~Connection() {
+    tls.reset();  // its close_notify goes out before the socket closes
     ::shutdown(sock, SHUT_WR);
     ::close(sock);
     if (gate != nullptr) gate->release(client);
@@ -71,21 +72,49 @@ struct ConnectionServer::Connection {
 
   std::string_view unread() const { return std::string_view(received).substr(consumed); }
 
-  // Appends what the socket holds now, without waiting.
+  // Reads what the connection holds now into `data`, without waiting: the bytes read (> 0),
+  // or 0 with `wait` saying what to wait for (kFailed: closed).
+  std::size_t read_now(char* data, std::size_t size, TlsSession::Wait& wait) {
+    if (tls) return tls->read(data, size, wait);
+    const ssize_t n = ::recv(sock, data, size, MSG_DONTWAIT);
+    const bool later = n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR);
+    wait = n > 0 ? TlsSession::Wait::kNone
+                 : (later ? TlsSession::Wait::kReadable : TlsSession::Wait::kFailed);
+    return n > 0 ? static_cast<std::size_t>(n) : 0;
+  }
+
+  // Writes what the socket takes now: the bytes written, or 0 with `wait` saying why none.
+  std::size_t write_now(const char* data, std::size_t size, TlsSession::Wait& wait) {
+    if (tls) return tls->write(data, size, wait);
+    const ssize_t n = ::send(sock, data, size, MSG_NOSIGNAL | MSG_DONTWAIT);
+    const bool later = n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR);
+    wait = n > 0 ? TlsSession::Wait::kNone
+                 : (later ? TlsSession::Wait::kWritable : TlsSession::Wait::kFailed);
+    return n > 0 ? static_cast<std::size_t>(n) : 0;
+  }
+
+  // True if bytes were received that neither `received` nor the socket shows: TLS records
+  // decrypted but not yet read.
+  bool has_pending() const { return tls && tls->has_pending(); }
+
+  // Appends what the connection holds now, without waiting.
   Received receive_available() {
     char buffer[16384];
-    const ssize_t n = ::recv(sock, buffer, sizeof buffer, MSG_DONTWAIT);
-    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) {
-      return Received::kNothing;
-    }
-    if (n <= 0) return Received::kClosed;
-    if (unread().empty()) {
-      received.clear();
-      consumed = 0;
-      request_started = Clock::now();
-    }
-    received.append(buffer, static_cast<std::size_t>(n));
-    return Received::kData;
+    bool appended = false;
+    TlsSession::Wait wait = TlsSession::Wait::kNone;
+    do {
+      const std::size_t n = read_now(buffer, sizeof buffer, wait);
+      if (n == 0) break;
+      if (unread().empty()) {
+        received.clear();
+        consumed = 0;
+        request_started = Clock::now();
+      }
+      received.append(buffer, n);
+      appended = true;
+    } while (has_pending());  // the poller sees only the socket: leave nothing decrypted
+    if (appended) return Received::kData;
+    return wait == TlsSession::Wait::kFailed ? Received::kClosed : Received::kNothing;
   }
 
   // When the connection stops waiting for its next request: the request deadline once a byte
@@ -96,7 +125,8 @@ struct ConnectionServer::Connection {
   }
 
   const socket_t sock;
-  ConnectionGate* const gate;  // releases the connection when it closes; null if not admitted
+  ConnectionGate* const gate;       // releases the connection when it closes; null if not admitted
+  std::unique_ptr<TlsSession> tls;  // null for plain HTTP
   std::string client;
   int client_port = 0;
   std::string received;
@@ -120,7 +150,8 @@ class ConnectionStream final : public httplib::Stream {
       : connection_(connection), deadline_(deadline), limits_(limits) {}
 
   bool is_readable() const override {
-    return !connection_.unread().empty() || wait_for(connection_.sock, POLLIN, read_wait());
+    return !connection_.unread().empty() || connection_.has_pending() ||
+           wait_for(connection_.sock, POLLIN, read_wait());
   }
   bool is_writable() const override {
     return wait_for(connection_.sock, POLLOUT, limits_.write_timeout);
@@ -134,17 +165,29 @@ class ConnectionStream final : public httplib::Stream {
       connection_.consumed += n;
       return static_cast<ssize_t>(n);
     }
-    const std::chrono::milliseconds wait = read_wait();
-    if (wait.count() <= 0 || !wait_for(connection_.sock, POLLIN, wait)) {
-      connection_.deadline_passed = Clock::now() >= deadline_;
-      return -1;
+    while (true) {
+      TlsSession::Wait wait = TlsSession::Wait::kNone;
+      const std::size_t n = connection_.read_now(ptr, size, wait);
+      if (n > 0) return static_cast<ssize_t>(n);
+      if (wait == TlsSession::Wait::kFailed) return 0;  // closed: the library stops reading
+      const std::chrono::milliseconds left = read_wait();
+      if (left.count() <= 0 || !wait_for(connection_.sock, events(wait), left)) {
+        connection_.deadline_passed = Clock::now() >= deadline_;
+        return -1;
+      }
     }
-    return ::recv(connection_.sock, ptr, size, 0);
   }
 
   ssize_t write(const char* ptr, size_t size) override {
-    if (!wait_for(connection_.sock, POLLOUT, limits_.write_timeout)) return -1;
-    return ::send(connection_.sock, ptr, size, MSG_NOSIGNAL);
+    while (true) {
+      TlsSession::Wait wait = TlsSession::Wait::kNone;
+      const std::size_t n = connection_.write_now(ptr, size, wait);
+      if (n > 0) return static_cast<ssize_t>(n);
+      if (wait == TlsSession::Wait::kFailed ||
+          !wait_for(connection_.sock, events(wait), limits_.write_timeout)) {
+        return -1;
+      }
+    }
   }
 
   void get_remote_ip_and_port(std::string& ip, int& port) const override {
@@ -159,6 +202,10 @@ class ConnectionStream final : public httplib::Stream {
  private:
   std::chrono::milliseconds read_wait() const {
     return std::min<std::chrono::milliseconds>(limits_.read_timeout, until(deadline_));
+  }
+  // The poll events a read or write that could not proceed waits for (TLS may read to write).
+  static short events(TlsSession::Wait wait) {
+    return wait == TlsSession::Wait::kWritable ? POLLOUT : POLLIN;
   }
 
   ConnectionServer::Connection& connection_;
@@ -196,9 +243,11 @@ bool current_client_disconnected() {
   return ::poll(&entry, 1, 0) > 0 && (entry.revents & (POLLRDHUP | POLLHUP | POLLERR)) != 0;
 }
 
-ConnectionServer::ConnectionServer(ConnectionLimits limits, EarlyAnswer answer)
+ConnectionServer::ConnectionServer(ConnectionLimits limits, EarlyAnswer answer,
+                                   std::shared_ptr<const TlsContext> tls)
     : limits_(limits),
       answer_(std::move(answer)),
+      tls_(std::move(tls)),
       gate_(limits.max_connections, limits.max_connections_per_client),
       wake_fd_(::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC)) {
   if (wake_fd_ < 0) throw std::runtime_error("cannot create the connection poller's eventfd");
@@ -235,8 +284,17 @@ bool ConnectionServer::process_and_close_socket(socket_t sock) {
   std::string client;
   int port = 0;
   address_of(sock, true, client, port);
+  std::unique_ptr<TlsSession> session;
+  if (tls_ != nullptr) {
+    session = tls_->accept(sock, Clock::now() + limits_.first_request_timeout);
+    if (session == nullptr) {
+      Connection failed(sock, nullptr);  // closes the socket
+      return true;
+    }
+  }
   if (!gate_.admit(client)) {
     Connection refused(sock, nullptr);
+    refused.tls = std::move(session);
     answer_early(refused, 503,
                  "Too many open connections (at most " + std::to_string(limits_.max_connections) +
                      " in all, " + std::to_string(limits_.max_connections_per_client) +
@@ -244,7 +302,9 @@ bool ConnectionServer::process_and_close_socket(socket_t sock) {
                  "");
     return true;
   }
-  serve(std::make_shared<Connection>(sock, &gate_));
+  auto connection = std::make_shared<Connection>(sock, &gate_);
+  connection->tls = std::move(session);
+  serve(connection);
   return true;
 }
 
@@ -371,8 +431,8 @@ void ConnectionServer::poll_waiting() {
 void ConnectionServer::answer_early(Connection& connection, int status, std::string_view detail,
                                     std::string_view method) {
   const std::string response = answer_(status, detail, method);
-  [[maybe_unused]] const ssize_t sent =
-      ::send(connection.sock, response.data(), response.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+  TlsSession::Wait wait = TlsSession::Wait::kNone;
+  connection.write_now(response.data(), response.size(), wait);
   // Reads what the client has sent already, so that closing does not reset the connection
   // (which could discard the answer before the client reads it).
   for (int chunk = 0; chunk < 64 && connection.receive_available() == Connection::Received::kData;

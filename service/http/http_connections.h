@@ -10,6 +10,8 @@
 //   them; Range fields are removed, so every response is the whole representation.
 // - Bytes read past one request stay with the connection, so pipelined requests are answered
 //   in order.
+// - With a TLS context, each connection's handshake is done on a worker before its first
+//   request (within the first-request timeout), and every byte after it is encrypted.
 // Only http_server.cpp uses this file.
 #pragma once
 
@@ -28,6 +30,7 @@
 
 #include "connection_gate.h"
 #include "request_head.h"
+#include "tls_context.h"
 
 namespace indicial::service {
 
@@ -52,7 +55,9 @@ using EarlyAnswer =
 
 class ConnectionServer : public httplib::Server {
  public:
-  ConnectionServer(ConnectionLimits limits, EarlyAnswer answer);
+  // `tls`: serve HTTPS with it; nullptr: plain HTTP.
+  ConnectionServer(ConnectionLimits limits, EarlyAnswer answer,
+                   std::shared_ptr<const TlsContext> tls = nullptr);
   ~ConnectionServer() override;
 
   // Closes the connections waiting for a head and closes every later one once its request is
@@ -79,6 +84,7 @@ class ConnectionServer : public httplib::Server {
 
   const ConnectionLimits limits_;
   const EarlyAnswer answer_;
+  const std::shared_ptr<const TlsContext> tls_;
   ConnectionGate gate_;
   std::atomic<WorkerPool*> pool_{nullptr};
 

@@ -85,6 +85,7 @@ struct Exchange {
   std::chrono::system_clock::time_point arrived;
   std::string request_id;
   std::string route;
+  std::string caller;  // the name the gate gave the caller, for the access log
 };
 thread_local Exchange exchange;
 
@@ -195,6 +196,12 @@ bool ServerOptions::is_valid(std::string* error) const {
   if (max_connections < 1 || max_connections_per_client < 1) {
     return fail("max_connections and max_connections_per_client must be at least 1");
   }
+  if (tls_certificate_file.empty() != tls_key_file.empty()) {
+    return fail("TLS needs both a certificate file and a key file");
+  }
+  for (const std::string& origin : cors_origins) {
+    if (!CorsPolicy::is_valid_origin(origin, error)) return false;
+  }
   return true;
 }
 
@@ -272,15 +279,18 @@ struct HttpServer::RouteTable {
 
 class HttpServer::Listener {
  public:
-  Listener(const ServerOptions& options, const HttpServer& owner, Metrics& metrics)
+  Listener(const ServerOptions& options, const HttpServer& owner, Metrics& metrics,
+           std::shared_ptr<const TlsContext> tls)
       : options_(options),
         owner_(owner),
         metrics_(metrics),
         access_log_(options.access_log),
-        server_(connection_limits(options),
-                [this](int status, std::string_view detail, std::string_view method) {
-                  return early_answer(status, detail, method);
-                }) {
+        server_(
+            connection_limits(options),
+            [this](int status, std::string_view detail, std::string_view method) {
+              return early_answer(status, detail, method);
+            },
+            std::move(tls)) {
     configure();
   }
 
@@ -541,6 +551,7 @@ class HttpServer::Listener {
     record.status = res.status;
     record.duration_ms = seconds * 1e3;
     record.bytes = req.method == "HEAD" ? 0 : std::max(res.body.size(), res.content_length_);
+    record.caller = exchange.caller;
     access_log_.write(record);
     exchange = Exchange{};
   }
@@ -560,9 +571,14 @@ class HttpServer::Listener {
 // ---------------------------------------------------------------------------------------------
 
 HttpServer::HttpServer(ServerOptions options)
-    : options_(std::move(options)), routes_(std::make_unique<RouteTable>()) {
+    : options_(std::move(options)),
+      cors_(options_.cors_origins),
+      routes_(std::make_unique<RouteTable>()) {
   std::string error;
   if (!options_.is_valid(&error)) throw std::invalid_argument("server options: " + error);
+  if (!options_.tls_certificate_file.empty()) {
+    tls_ = std::make_shared<const TlsContext>(options_.tls_certificate_file, options_.tls_key_file);
+  }
 }
 
 HttpServer::~HttpServer() { stop(); }
@@ -586,19 +602,36 @@ void HttpServer::add_route(const std::string& method, const std::string& pattern
       {method, pattern, std::move(segments), literal_segments, std::move(handler)});
 }
 
+void HttpServer::set_gate(Gate gate) {
+  if (listener_ != nullptr) throw std::logic_error("the gate must be set before start()");
+  gate_ = std::move(gate);
+}
+
 HttpResponse HttpServer::handle(HttpRequest request) const {
+  HttpResponse response = answer(request);
+  cors_.allow_reading(request, response);
+  return response;
+}
+
+HttpResponse HttpServer::answer(HttpRequest& request) const {
   const RouteTable::Resolution resolution =
       routes_->resolve(request.method, request.path, &request.path_params);
+  std::string allow;
+  for (const std::string& method : resolution.allowed) {
+    allow += (allow.empty() ? "" : ", ") + method;
+  }
+  if (!resolution.allowed.empty() && cors_.is_preflight(request)) {
+    return cors_.preflight(request, allow);
+  }
   if (resolution.route != nullptr) {
     request.route = resolution.route->pattern;
+    std::optional<HttpResponse> refusal = gate_ ? gate_(request) : std::nullopt;
+    if (exchange.active) exchange.caller = request.caller.name;
+    if (refusal) return std::move(*refusal);
     return resolution.route->handler(request);
   }
   if (resolution.allowed.empty()) {
     return problem_response(404, "There is no resource at " + request.path + ".");
-  }
-  std::string allow;
-  for (const std::string& method : resolution.allowed) {
-    allow += (allow.empty() ? "" : ", ") + method;
   }
   HttpResponse response;
   if (request.method == "OPTIONS") {
@@ -613,7 +646,7 @@ HttpResponse HttpServer::handle(HttpRequest request) const {
 
 int HttpServer::start() {
   if (listener_ != nullptr) throw std::logic_error("the server is already running");
-  auto listener = std::make_unique<Listener>(options_, *this, metrics_);
+  auto listener = std::make_unique<Listener>(options_, *this, metrics_, tls_);
   listener->start();
   listener_ = std::move(listener);
   return listener_->port();
@@ -636,12 +669,15 @@ int HttpServer::port() const { return listener_ != nullptr ? listener_->port() :
 // ---------------------------------------------------------------------------------------------
 
 std::optional<int> http_get_status(const std::string& url, std::chrono::milliseconds timeout) {
-  constexpr std::string_view kScheme = "http://";
-  if (url.rfind(kScheme, 0) != 0) return std::nullopt;
-  const std::size_t path_start = url.find('/', kScheme.size());
+  const bool https = url.rfind("https://", 0) == 0;
+  if (!https && url.rfind("http://", 0) != 0) return std::nullopt;
+  const std::size_t scheme_end = url.find("://") + 3;
+  const std::size_t path_start = url.find('/', scheme_end);
   const std::string path = path_start == std::string::npos ? "/" : url.substr(path_start);
   httplib::Client client(url.substr(0, path_start));
   if (!client.is_valid()) return std::nullopt;
+  // A probe of liveness, typically of 127.0.0.1, which the certificate does not name.
+  if (https) client.enable_server_certificate_verification(false);
   const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(timeout);
   const auto microseconds =
       std::chrono::duration_cast<std::chrono::microseconds>(timeout - seconds);

@@ -5,13 +5,20 @@
 
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "cors.h"
 #include "http_types.h"
 #include "metrics.h"
+
+namespace indicial::service {
+class TlsContext;
+}
 
 namespace indicial::service {
 
@@ -34,6 +41,14 @@ struct ServerOptions {
   std::ostream* access_log = &std::cerr;
   // Where unexpected handler failures are described (nullptr: nowhere); must outlive the server.
   std::ostream* error_log = &std::cerr;
+  // Origins whose pages may read the answers (cors.h), e.g. "https://tools.example.com";
+  // none: no CORS headers are sent.
+  std::vector<std::string> cors_origins;
+  // PEM files of the certificate (chain) and private key to serve HTTPS with; both empty:
+  // plain HTTP. Read when the server is made, which throws std::runtime_error if they are
+  // unusable.
+  std::string tls_certificate_file;
+  std::string tls_key_file;
 
   // True if the options can be used; otherwise says in `error` what is wrong.
   bool is_valid(std::string* error) const;
@@ -54,6 +69,13 @@ class HttpServer {
   // OPTIONS is answered with the Allow header unless routed. Call before start(); throws
   // std::invalid_argument for a malformed pattern or unknown method, std::logic_error if running.
   void add_route(const std::string& method, const std::string& pattern, HttpHandler handler);
+
+  // Decides, for every request that matched a route and before its handler runs, who made it
+  // (HttpRequest::caller, named in the access log) and whether it may go on: an answer is sent
+  // in the handler's place. CORS preflight requests of listed origins are answered without it.
+  // Without a gate every request goes on, made by the default Caller. Call before start().
+  using Gate = std::function<std::optional<HttpResponse>(HttpRequest&)>;
+  void set_gate(Gate gate);
 
   // Answers `request` as the listener would, without a socket: routing (404 and 405 problems
   // with Allow), then the handler. Fills request.route and request.path_params on the way.
@@ -78,15 +100,22 @@ class HttpServer {
  private:
   class Listener;  // the HTTP library's server and its thread
 
+  // handle() without the CORS headers of the answer.
+  HttpResponse answer(HttpRequest& request) const;
+
   ServerOptions options_;
+  std::shared_ptr<const TlsContext> tls_;  // null for plain HTTP
+  CorsPolicy cors_;
+  Gate gate_;
   Metrics metrics_;
   struct RouteTable;
   std::unique_ptr<RouteTable> routes_;
   std::unique_ptr<Listener> listener_;
 };
 
-// Sends GET `url` ("http://host:port/path"); the response status, or nullopt when no response
-// came within `timeout` (refused, unreachable, not an http:// URL).
+// Sends GET `url` ("http://host:port/path", or https:// without verifying the certificate); the
+// response status, or nullopt when no response came within `timeout` (refused, unreachable, not
+// an http:// or https:// URL).
 std::optional<int> http_get_status(const std::string& url, std::chrono::milliseconds timeout);
 
 }  // namespace indicial::service

@@ -36,6 +36,12 @@ inline std::optional<std::string> find_header(const HttpHeaders& headers, std::s
   return it->second;
 }
 
+// Who made a request, as the server's gate (HttpServer::set_gate) established it.
+struct Caller {
+  std::string name;   // the name of the caller's token; "" when the service takes no tokens
+  bool admin = true;  // may see and act on what every caller made; false: only its own
+};
+
 struct HttpRequest {
   std::string method;  // upper case, e.g. "GET"
   std::string path;    // percent-decoded, without the query, e.g. "/v1/jobs/42/result"
@@ -45,6 +51,7 @@ struct HttpRequest {
   HttpHeaders headers;
   std::string body;
   std::string request_id;  // the X-Request-Id this request is answered with
+  Caller caller;           // filled by the gate before the route's handler runs
   // True once the client has closed its connection: nobody will read the answer. Call it only
   // on the thread that answers the request; always false without a socket.
   std::function<bool()> client_gone = [] { return false; };

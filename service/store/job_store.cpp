@@ -21,7 +21,7 @@ constexpr std::array<std::string_view, 5> kStatusNames = {"queued", "running", "
                                                           "failed", "cancelled"};
 
 const std::string kJobColumns =
-    "id, status, progress, request, created, started, finished, error, attempts, seq";
+    "id, status, progress, request, created, started, finished, error, attempts, seq, owner";
 const std::string kReturningJob = " RETURNING " + kJobColumns;
 constexpr int kSeqColumn = 9;
 
@@ -36,7 +36,8 @@ Job read_job(const sqlite::Query& query) {
              query.optional_text(5),
              query.optional_text(6),
              query.optional_text(7),
-             static_cast<int>(query.integer(8))};
+             static_cast<int>(query.integer(8)),
+             query.optional_text(10)};
 }
 
 std::optional<Job> first_job(sqlite::Query& query) {
@@ -69,14 +70,17 @@ std::optional<JobStatus> parse_job_status(std::string_view text) {
   return std::nullopt;
 }
 
-Job Store::create_job(const std::string& id, const std::string& request) {
+Job Store::create_job(const std::string& id, const std::string& request,
+                      const std::optional<std::string>& owner) {
   static const std::string sql =
-      "INSERT INTO jobs (id, status, progress, request, created, attempts, seq) "
-      "VALUES (?1, 'queued', 0, ?2, ?3, 0, (SELECT COALESCE(MAX(seq), 0) + 1 FROM jobs))" +
+      "INSERT INTO jobs (id, status, progress, request, created, attempts, seq, owner) "
+      "VALUES (?1, 'queued', 0, ?2, ?3, 0, (SELECT COALESCE(MAX(seq), 0) + 1 FROM jobs), ?4)" +
       kReturningJob;
   return in_write_transaction(*pool_, writable_, [&](sqlite::Connection& connection) {
-    return *first_job(
-        connection.query(sql).bind_text(1, id).bind_text(2, request).bind_text(3, utc_now()));
+    sqlite::Query& insert =
+        connection.query(sql).bind_text(1, id).bind_text(2, request).bind_text(3, utc_now());
+    if (owner) insert.bind_text(4, *owner);
+    return *first_job(insert);
   });
 }
 
@@ -85,14 +89,17 @@ std::optional<Job> Store::get_job(const std::string& id) const {
   return select_job(*connection, id);
 }
 
-Page<Job> Store::list_jobs(const std::optional<std::string>& cursor, int limit) const {
-  static const std::string sql =
-      "SELECT " + kJobColumns + " FROM jobs WHERE seq < ?1 ORDER BY seq DESC LIMIT ?2";
+Page<Job> Store::list_jobs(const std::optional<std::string>& cursor, int limit,
+                           const std::optional<std::string>& owner) const {
+  static const std::string sql = "SELECT " + kJobColumns +
+                                 " FROM jobs WHERE seq < ?1 AND (?3 IS NULL OR owner = ?3) "
+                                 "ORDER BY seq DESC LIMIT ?2";
   detail::require_positive_limit(limit);
   const std::int64_t before = detail::decode_cursor(kJobList, cursor);
   sqlite::ConnectionPool::Lease connection = pool_->acquire();
   sqlite::Query query = connection->query(sql);
   query.bind_integer(1, before).bind_integer(2, limit + 1);
+  if (owner) query.bind_text(3, *owner);
   return detail::read_page<Job>(query, limit, kSeqColumn, kJobList, read_job);
 }
 

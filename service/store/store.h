@@ -127,6 +127,7 @@ struct Job {
   std::optional<std::string> finished;  // when it reached succeeded, failed or cancelled
   std::optional<std::string> error;     // why it failed
   int attempts;                         // how many times a runner has claimed it
+  std::optional<std::string> owner;     // the name of the token that submitted it, if any
 };
 
 struct JobResult {
@@ -175,9 +176,13 @@ class Store {
   Page<FitSummary> list_fits(const std::optional<std::string>& cursor, int limit) const;
 
   // Jobs. Lists are newest first; `limit` must be positive.
-  Job create_job(const std::string& id, const std::string& request);  // queued
+  // A queued job, owned by `owner` when given.
+  Job create_job(const std::string& id, const std::string& request,
+                 const std::optional<std::string>& owner = std::nullopt);
   std::optional<Job> get_job(const std::string& id) const;
-  Page<Job> list_jobs(const std::optional<std::string>& cursor, int limit) const;
+  // Every job, or when `owner` is given only the jobs it owns.
+  Page<Job> list_jobs(const std::optional<std::string>& cursor, int limit,
+                      const std::optional<std::string>& owner = std::nullopt) const;
   std::int64_t count_jobs_with_status(JobStatus status) const;
   // queued -> running for the oldest queued job: sets started, adds one to attempts.
   std::optional<Job> claim_next_queued();

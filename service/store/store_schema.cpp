@@ -63,6 +63,11 @@ ALTER TABLE fits ADD COLUMN listed_blades TEXT;
 UPDATE fits SET listed_cascade = body -> '$.cascade', listed_ibpa_deg = body -> '$.ibpa_deg',
   listed_fit = body -> '$.fit', listed_blades = body -> '$.blades' WHERE json_valid(body);
 )sql",
+      // 4: the owner of a job, the name of the API token that submitted it (NULL: none).
+      R"sql(
+ALTER TABLE jobs ADD COLUMN owner TEXT;
+CREATE INDEX jobs_by_owner ON jobs (owner, seq);
+)sql",
   };
   return migrations;
 }

@@ -173,6 +173,18 @@ TEST_CASE("errors are problem documents and every body-taking route declares the
   CHECK(has_header(response("post", "/v1/jobs", "429"), "Retry-After"));
 }
 
+TEST_CASE("API tokens are an optional bearer scheme; 401 and 403 are declared", "[schema]") {
+  CHECK(openapi()["components"]["securitySchemes"]["bearerToken"]["scheme"] == "bearer");
+  CHECK(openapi()["security"] == json::parse(R"([{}, {"bearerToken": []}])"));
+  for_each_operation([&](const json& op, const std::string& method, const std::string& path) {
+    INFO(method << " " << path);
+    const bool open = path == "/v1/health";
+    CHECK(op["responses"].contains("401") != open);
+    CHECK(op["responses"].contains("403") != open);
+  });
+  CHECK(has_header(response("get", "/v1/jobs", "401"), "WWW-Authenticate"));
+}
+
 TEST_CASE("created resources carry Location, fits X-Cache, results ETag and 304", "[schema]") {
   CHECK(has_header(response("post", "/v1/jobs", "202"), "Location"));
   CHECK(has_header(response("post", "/v1/fits", "201"), "Location"));

@@ -143,3 +143,20 @@ TEST_CASE("a second serve on a live database exits 1 naming the holder and leave
   CHECK(job->status == JobStatus::kRunning);
   CHECK(job->attempts == 1);
 }
+
+TEST_CASE("jobs stored before owners existed migrate owned by nobody", "[ownership][store]") {
+  TemporaryFolder folder;
+  const std::string path = (folder.path() / "old.db").string();
+  execute_sql(path, kFirstSchema);
+  auto store = Store::open(path);
+  const std::optional<Job> old = store->get_job("old");
+  REQUIRE(old);
+  CHECK_FALSE(old->owner);
+  const Job mine = store->create_job(new_job_id(), "{}", std::string("alice"));
+  CHECK(mine.owner == std::optional<std::string>("alice"));
+  CHECK(store->list_jobs(std::nullopt, 10).items.size() == 2);
+  const auto owned = store->list_jobs(std::nullopt, 10, std::string("alice")).items;
+  REQUIRE(owned.size() == 1);
+  CHECK(owned[0].id == mine.id);
+  CHECK(store->list_jobs(std::nullopt, 10, std::string("bob")).items.empty());
+}
