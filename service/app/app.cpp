@@ -274,6 +274,15 @@ Application::Application(AppOptions options, const SchemaValidator& schemas, Job
   };
   runner_ = std::make_unique<JobRunner>(*store_, std::move(guarded), options_.runner);
   if (options_.tokens) {
+    const std::size_t total_computations =
+        options_.max_running_computations + options_.max_waiting_computations;
+    computations_by_token_ = std::make_unique<CallerShares>(
+        options_.max_computations_per_token > 0 ? options_.max_computations_per_token
+                                                : std::max<std::size_t>(1, total_computations / 2));
+    if (options_.max_queued_jobs_per_token <= 0) {
+      options_.max_queued_jobs_per_token =
+          std::max<std::int64_t>(1, options_.limits.max_queued_jobs / 2);
+    }
     server_.set_gate([policy = AccessPolicy(*options_.tokens, options_.metrics_need_admin)](
                          HttpRequest& request) { return policy.admit(request); });
   }
@@ -355,6 +364,18 @@ HttpHandler Application::computation_handler(
   request_schema_name(schemas_.document(), pattern);  // throws now if the route has no schema
   return answering_request_errors([this, pattern, answer](const HttpRequest& request) {
     const Json document = read_document(request, pattern);
+    std::optional<CallerShares::Share> share;
+    if (computations_by_token_) {
+      share = computations_by_token_->take(request.caller.name);
+      if (!share) {
+        return with_header(
+            problem_response(429, "The token " + request.caller.name + " has " +
+                                      std::to_string(computations_by_token_->limit()) +
+                                      " computations running or waiting, its share; try again "
+                                      "later."),
+            "Retry-After", std::to_string(options_.retry_after_s));
+      }
+    }
     const std::optional<ComputeSlots::Turn> turn = computations_.acquire(request.client_gone);
     if (!turn) {
       return with_header(
@@ -508,6 +529,14 @@ HttpResponse Application::submit_job(const HttpRequest& request, const Json& doc
   std::optional<Job> job;
   {
     std::lock_guard lock(submission_mutex_);
+    if (options_.tokens && store_->count_jobs_with_status(JobStatus::kQueued, caller) >=
+                               options_.max_queued_jobs_per_token) {
+      return with_header(
+          problem_response(429, "The token " + caller + " has " +
+                                    std::to_string(options_.max_queued_jobs_per_token) +
+                                    " jobs waiting, its share of the queue; try again later."),
+          "Retry-After", std::to_string(options_.retry_after_s));
+    }
     if (store_->count_jobs_with_status(JobStatus::kQueued) < options_.limits.max_queued_jobs) {
       job = store_->create_job(new_job_id(), document.dump(),
                                caller.empty() ? std::nullopt : std::optional(caller));

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "access_tokens.h"
+#include "caller_shares.h"
 #include "compute_slots.h"
 #include "http_server.h"
 #include "indicial/abandon.h"
@@ -47,6 +49,11 @@ struct AppOptions {
   // made by an admin without a name.
   std::optional<TokenTable> tokens;
   bool metrics_need_admin = false;  // with tokens: GET /metrics needs the admin role
+  // With tokens, each token's fair share of the totals above: the jobs it may have queued, and
+  // the synchronous computations it may have running or waiting; beyond, 429 with Retry-After.
+  // 0: half of the total, at least 1.
+  std::int64_t max_queued_jobs_per_token = 0;
+  std::size_t max_computations_per_token = 0;
 };
 
 class Application {
@@ -142,6 +149,7 @@ class Application {
   std::unique_ptr<JobRunner> runner_;
   HttpServer server_;
   ComputeSlots computations_;
+  std::unique_ptr<CallerShares> computations_by_token_;  // with tokens only
   std::mutex submission_mutex_;  // makes counting the queue and queueing one step
   bool running_ = false;
 };

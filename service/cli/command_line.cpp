@@ -94,7 +94,8 @@ const std::map<std::string, DocumentCommand>& document_commands() {
 
 void print_usage(std::ostream& out) {
   out << "usage: indicial serve [--host H] [--port P] [--db PATH] [--threads N] [--workers N]\n"
-         "                      [--tokens FILE [--metrics-auth]] [--cors-origin ORIGIN]...\n"
+         "                      [--tokens FILE [--metrics-auth] [--queued-jobs-per-token N]\n"
+         "                       [--computations-per-token N]] [--cors-origin ORIGIN]...\n"
          "                      [--tls-cert FILE --tls-key FILE]\n"
          "       indicial healthcheck [--url URL]\n"
          "       indicial <command> [--input FILE] [--db PATH]\n"

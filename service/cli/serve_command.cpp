@@ -119,6 +119,14 @@ AppOptions serve_options(const Flags& flags) {
     }
   }
   options.metrics_need_admin = flags.count("--metrics-auth") != 0;
+  if (const auto share = flags.find("--queued-jobs-per-token"); share != flags.end()) {
+    options.max_queued_jobs_per_token =
+        bounded_integer("--queued-jobs-per-token", share->second, 1, 1000000);
+  }
+  if (const auto share = flags.find("--computations-per-token"); share != flags.end()) {
+    options.max_computations_per_token = static_cast<std::size_t>(
+        bounded_integer("--computations-per-token", share->second, 1, 1000000));
+  }
   if (options.metrics_need_admin && !options.tokens) {
     throw std::invalid_argument("--metrics-auth needs --tokens (or INDICIAL_TOKENS_FILE)");
   }

@@ -77,8 +77,8 @@ Job Store::create_job(const std::string& id, const std::string& request,
       "VALUES (?1, 'queued', 0, ?2, ?3, 0, (SELECT COALESCE(MAX(seq), 0) + 1 FROM jobs), ?4)" +
       kReturningJob;
   return in_write_transaction(*pool_, writable_, [&](sqlite::Connection& connection) {
-    sqlite::Query& insert =
-        connection.query(sql).bind_text(1, id).bind_text(2, request).bind_text(3, utc_now());
+    sqlite::Query insert = connection.query(sql);
+    insert.bind_text(1, id).bind_text(2, request).bind_text(3, utc_now());
     if (owner) insert.bind_text(4, *owner);
     return *first_job(insert);
   });
@@ -103,10 +103,13 @@ Page<Job> Store::list_jobs(const std::optional<std::string>& cursor, int limit,
   return detail::read_page<Job>(query, limit, kSeqColumn, kJobList, read_job);
 }
 
-std::int64_t Store::count_jobs_with_status(JobStatus status) const {
+std::int64_t Store::count_jobs_with_status(JobStatus status,
+                                           const std::optional<std::string>& owner) const {
   sqlite::ConnectionPool::Lease connection = pool_->acquire();
-  sqlite::Query query = connection->query("SELECT COUNT(*) FROM jobs WHERE status = ?1");
+  sqlite::Query query = connection->query(
+      "SELECT COUNT(*) FROM jobs WHERE status = ?1 AND (?2 IS NULL OR owner = ?2)");
   query.bind_text(1, to_string(status));
+  if (owner) query.bind_text(2, *owner);
   query.step();
   return query.integer(0);
 }

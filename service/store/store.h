@@ -183,7 +183,9 @@ class Store {
   // Every job, or when `owner` is given only the jobs it owns.
   Page<Job> list_jobs(const std::optional<std::string>& cursor, int limit,
                       const std::optional<std::string>& owner = std::nullopt) const;
-  std::int64_t count_jobs_with_status(JobStatus status) const;
+  // Jobs in `status`, of every owner or only of `owner` when given.
+  std::int64_t count_jobs_with_status(JobStatus status,
+                                      const std::optional<std::string>& owner = std::nullopt) const;
   // queued -> running for the oldest queued job: sets started, adds one to attempts.
   std::optional<Job> claim_next_queued();
   // Only while running; false otherwise, which tells a runner its job was cancelled.

@@ -197,3 +197,63 @@ TEST_CASE("the access log names the token's holder, never the token", "[auth]") 
   CHECK(lines.find("wrong-secret") == std::string::npos);
   CHECK(lines.find(sha256_hex("alice-secret")) == std::string::npos);
 }
+
+TEST_CASE("each token has its share of the job queue; beyond it 429", "[auth][fair]") {
+  RunningApp test([](AppOptions& options) {
+    options.tokens = team_tokens();
+    options.limits.max_queued_jobs = 4;
+    options.max_queued_jobs_per_token = 2;
+  });
+  test.march->hold = true;  // the first job runs and holds the worker; the others queue
+  const auto submit = [&](const std::string& token) {
+    return call(test.app, "POST", "/v1/jobs", job_request().dump(), bearer(token));
+  };
+  REQUIRE(submit("alice-secret").status == 202);
+  while (test.march->started == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  REQUIRE(submit("alice-secret").status == 202);
+  REQUIRE(submit("alice-secret").status == 202);
+  CHECK(test.app.store().count_jobs_with_status(JobStatus::kQueued, std::string("alice")) == 2);
+  const HttpResponse refused = submit("alice-secret");
+  CHECK(refused.status == 429);
+  CHECK(find_header(refused.headers, "Retry-After"));
+  CHECK(Json::parse(refused.body).at("detail").get<std::string>().find("alice") !=
+        std::string::npos);
+  // Another token still gets its share, up to the total.
+  CHECK(submit("bob-secret").status == 202);
+  CHECK(submit("bob-secret").status == 202);
+  CHECK(submit("ops-secret").status == 429);  // the queue as a whole is full
+  test.march->hold = false;
+}
+
+TEST_CASE("each token has its share of the synchronous computations; beyond it 429",
+          "[auth][fair]") {
+  RunningApp test([](AppOptions& options) {
+    options.tokens = team_tokens();
+    options.max_running_computations = 2;
+    options.max_waiting_computations = 4;
+    options.max_computations_per_token = 1;
+  });
+  test.march->hold_computations = true;
+  const auto compute = [&](const std::string& token) {
+    return call(test.app, "POST", "/v1/coefficients", coefficients_request().dump(), bearer(token));
+  };
+  int held_status = 0;
+  int other_status = 0;
+  std::thread held([&] { held_status = compute("alice-secret").status; });
+  while (test.march->computations_started == 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  const HttpResponse refused = compute("alice-secret");
+  CHECK(refused.status == 429);
+  CHECK(find_header(refused.headers, "Retry-After"));
+  std::thread other([&] { other_status = compute("bob-secret").status; });
+  while (test.march->computations_started < 2) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  test.march->hold_computations = false;
+  held.join();
+  other.join();
+  CHECK(held_status == 200);
+  CHECK(other_status == 200);
+  CHECK(compute("alice-secret").status == 200);  // its share is free again
+}

@@ -1,10 +1,17 @@
 // The tokens file: its lines, its errors, and the lookup of a token by its SHA-256.
 #include "access_tokens.h"
 
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
+#include <cstdio>
+#include <fstream>
 #include <string>
 
+#include "run_binary.h"
+
 using namespace indicial::service;
+using indicial::testing::run_indicial;
 
 namespace {
 
@@ -70,4 +77,33 @@ TEST_CASE("a malformed tokens file is rejected naming its line", "[tokens]") {
 TEST_CASE("a tokens file that cannot be read is an error naming it", "[tokens]") {
   CHECK_THROWS_WITH(TokenTable::read_file("/nonexistent/tokens.txt"),
                     Catch::Contains("/nonexistent/tokens.txt"));
+}
+
+TEST_CASE("serve refuses a malformed tokens file with exit code 2 naming the line",
+          "[tokens][cli]") {
+  const std::string path = "/tmp/indicial_tokens_test_" + std::to_string(::getpid());
+  {
+    std::ofstream file(path);
+    file << "# team\n" << kAbcDigest << " alice submit\n" << kEmptyDigest << " bob superuser\n";
+  }
+  const auto serve = run_indicial("serve --port 0 --db /nonexistent/never.db --tokens " + path, "");
+  std::remove(path.c_str());
+  CHECK(serve.exit_code == 2);
+  CHECK(serve.err.find(path + ": line 3: the role must be read, submit or admin") !=
+        std::string::npos);
+  const auto missing =
+      run_indicial("serve --port 0 --db /nonexistent/never.db --tokens " + path, "");
+  CHECK(missing.exit_code == 2);
+  CHECK(missing.err.find("cannot read the tokens file " + path) != std::string::npos);
+}
+
+TEST_CASE("serve refuses options of access it cannot honour with exit code 2", "[tokens][cli]") {
+  for (const char* options : {"--metrics-auth", "--cors-origin https://tools.example.com/",
+                              "--tls-cert /tmp/cert.pem", "--queued-jobs-per-token 0"}) {
+    INFO(options);
+    const auto serve =
+        run_indicial(std::string("serve --port 0 --db /nonexistent/never.db ") + options, "");
+    CHECK(serve.exit_code == 2);
+    CHECK_FALSE(serve.err.empty());
+  }
 }
