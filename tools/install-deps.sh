@@ -6,6 +6,7 @@ packages=(g++ cmake make pkg-config libeigen3-dev nlohmann-json3-dev libcpp-http
           libsqlite3-dev libssl-dev catch2 libvalijson-dev libexpat1-dev python3 clang-format
           librsvg2-bin chromium)
 packages+=(python3-pip python3-numpy)  # the Python client's install and its NumPy check
+packages+=(openssl)  # the TLS test makes its self-signed certificate with the openssl command
 [ $# -gt 0 ] && packages=("$@")
 missing=()
 for p in "${packages[@]}"; do

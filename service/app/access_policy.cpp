@@ -18,9 +18,10 @@ std::optional<std::string> bearer_token(const HttpRequest& request) {
       !equals_ignoring_case(std::string_view(*header).substr(0, kScheme.size()), kScheme)) {
     return std::nullopt;
   }
-  std::string token = header->substr(header->find_first_not_of(' ', kScheme.size()));
+  const std::size_t begin = header->find_first_not_of(" \t", kScheme.size());
+  if (begin == std::string::npos) return std::nullopt;
+  std::string token = header->substr(begin);
   token.erase(token.find_last_not_of(" \t") + 1);
-  if (token.empty()) return std::nullopt;
   return token;
 }
 

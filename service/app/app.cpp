@@ -364,17 +364,15 @@ HttpHandler Application::computation_handler(
   request_schema_name(schemas_.document(), pattern);  // throws now if the route has no schema
   return answering_request_errors([this, pattern, answer](const HttpRequest& request) {
     const Json document = read_document(request, pattern);
-    std::optional<CallerShares::Share> share;
-    if (computations_by_token_) {
-      share = computations_by_token_->take(request.caller.name);
-      if (!share) {
-        return with_header(
-            problem_response(429, "The token " + request.caller.name + " has " +
-                                      std::to_string(computations_by_token_->limit()) +
-                                      " computations running or waiting, its share; try again "
-                                      "later."),
-            "Retry-After", std::to_string(options_.retry_after_s));
-      }
+    const std::optional<CallerShares::Share> share =
+        computations_by_token_ ? computations_by_token_->take(request.caller.name) : std::nullopt;
+    if (computations_by_token_ && !share) {
+      return with_header(
+          problem_response(429, "The token " + request.caller.name + " has " +
+                                    std::to_string(computations_by_token_->limit()) +
+                                    " computations running or waiting, its share; try again "
+                                    "later."),
+          "Retry-After", std::to_string(options_.retry_after_s));
     }
     const std::optional<ComputeSlots::Turn> turn = computations_.acquire(request.client_gone);
     if (!turn) {

@@ -67,8 +67,10 @@ TEST_CASE("with tokens, a request without a known token is 401 and changes nothi
   check_unauthenticated(call(test.app, "GET", "/v1/fits"));
   check_unauthenticated(call(test.app, "POST", "/v1/coefficients", coefficients_request().dump(),
                              {{"Content-Type", "application/json"}, {"Authorization", "Basic x"}}));
-  check_unauthenticated(
-      call(test.app, "GET", "/v1/openapi.json", "", {{"Authorization", "Bearer "}}));
+  for (const char* blank : {"Bearer", "Bearer ", "Bearer  \t ", "Bearerx secret"}) {
+    check_unauthenticated(
+        call(test.app, "GET", "/v1/openapi.json", "", {{"Authorization", blank}}));
+  }
   CHECK(test.app.store().list_jobs(std::nullopt, 10).items.empty());
   CHECK(test.march->computations_started == 0);
 }
