@@ -43,8 +43,9 @@ struct TokenApp : RunningApp {
   std::vector<std::string> listed(const std::string& token) const {
     const HttpResponse response = as(token, "GET", "/v1/jobs");
     REQUIRE(response.status == 200);
+    const Json page = Json::parse(response.body);
     std::vector<std::string> ids;
-    for (const Json& job : Json::parse(response.body).at("items")) ids.push_back(job.at("id"));
+    for (const Json& job : page.at("items")) ids.push_back(job.at("id"));
     return ids;
   }
 };

@@ -33,8 +33,9 @@ struct TlsApp {
     options.server.tls_key_file = files.key;
   }};
 
-  httplib::SSLClient client() const {
-    httplib::SSLClient client("127.0.0.1", running.port);
+  // A client of https://127.0.0.1:PORT that trusts the test's certificate only.
+  httplib::Client client() const {
+    httplib::Client client("https://127.0.0.1:" + std::to_string(running.port));
     client.set_ca_cert_path(files.certificate.c_str());
     client.enable_server_certificate_verification(true);
     client.set_connection_timeout(5);
@@ -47,7 +48,7 @@ struct TlsApp {
 
 TEST_CASE("the service answers over TLS with its certificate", "[tls]") {
   TlsApp test;
-  httplib::SSLClient client = test.client();
+  httplib::Client client = test.client();
   const auto health = client.Get("/v1/health");
   REQUIRE(health);
   CHECK(health->status == 200);
@@ -75,7 +76,7 @@ TEST_CASE("a plain HTTP client gets no answer from the TLS port, and the port ke
   CHECK_FALSE(
       http_get_status("http://127.0.0.1:" + std::to_string(test.running.port) + "/v1/health",
                       std::chrono::seconds(10)));
-  httplib::SSLClient client = test.client();
+  httplib::Client client = test.client();
   const auto health = client.Get("/v1/health");
   REQUIRE(health);
   CHECK(health->status == 200);
@@ -102,7 +103,7 @@ TEST_CASE("unusable TLS files are an error naming the file", "[tls]") {
   options.tls_key_file = files.certificate;  // not a key
   CHECK_THROWS_WITH(HttpServer(options), Catch::Contains("cert.pem"));
   options.tls_key_file = other.key;  // the key of another certificate
-  CHECK_THROWS_WITH(HttpServer(options), Catch::Contains("does not match"));
+  CHECK_THROWS_WITH(HttpServer(options), Catch::Contains(other.key));
   options.tls_key_file = files.key;
   CHECK_NOTHROW(HttpServer(options));
 }
