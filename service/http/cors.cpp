@@ -59,14 +59,12 @@ bool CorsPolicy::is_preflight(const HttpRequest& request) const {
          listed_origin(request);
 }
 
-HttpResponse CorsPolicy::preflight(const HttpRequest& request,
-                                   const std::string& allowed_methods) const {
+HttpResponse CorsPolicy::preflight(const std::string& allowed_methods) const {
   HttpResponse response;
   response.status = 204;
   response.headers.emplace("Access-Control-Allow-Methods", allowed_methods);
   response.headers.emplace("Access-Control-Allow-Headers", std::string(kAllowedHeaders));
   response.headers.emplace("Access-Control-Max-Age", std::string(kPreflightMaxAgeS));
-  allow_reading(request, response);
   return response;
 }
 

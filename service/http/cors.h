@@ -23,8 +23,9 @@ class CorsPolicy {
 
   // True for an OPTIONS request of a listed origin asking with Access-Control-Request-Method.
   bool is_preflight(const HttpRequest& request) const;
-  // The 204 answer to a preflight of a resource that takes `allowed_methods` ("GET, POST").
-  HttpResponse preflight(const HttpRequest& request, const std::string& allowed_methods) const;
+  // The 204 answer to a preflight of a resource that takes `allowed_methods` ("GET, POST"),
+  // before allow_reading adds the origin as to every answer.
+  HttpResponse preflight(const std::string& allowed_methods) const;
   // Adds Access-Control-Allow-Origin and Vary: Origin to the answer of a listed origin.
   void allow_reading(const HttpRequest& request, HttpResponse& response) const;
 

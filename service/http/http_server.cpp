@@ -621,7 +621,7 @@ HttpResponse HttpServer::answer(HttpRequest& request) const {
     allow += (allow.empty() ? "" : ", ") + method;
   }
   if (!resolution.allowed.empty() && cors_.is_preflight(request)) {
-    return cors_.preflight(request, allow);
+    return cors_.preflight(allow);
   }
   if (resolution.route != nullptr) {
     request.route = resolution.route->pattern;

@@ -213,11 +213,71 @@ TEST_CASE("every declared response of the service satisfies its OpenAPI schema",
     contract.check("/", "get", get("/"));
   }
 
+  SECTION("access with API tokens") {
+    RunningApp guarded([](AppOptions& options) {
+      options.tokens = TokenTable::parse(sha256_hex("alice") + " alice submit\n" +
+                                         sha256_hex("reader") + " reader read\n");
+      options.metrics_need_admin = true;
+      options.max_computations_per_token = 1;
+    });
+    httplib::Client guarded_client = guarded.client();
+    const auto as = [&](const std::string& token) {
+      return token.empty() ? httplib::Headers{}
+                           : httplib::Headers{{"Authorization", "Bearer " + token}};
+    };
+    const auto send = [&](const std::string& method, const std::string& pattern,
+                          const std::string& token, const std::string& body = "{}") {
+      std::string path = pattern;
+      if (const std::size_t id = path.find("{id}"); id != std::string::npos) {
+        path.replace(id, 4, "0123456789abcdef");
+      }
+      if (method == "post")
+        return guarded_client.Post(path.c_str(), as(token), body, "application/json");
+      if (method == "delete") return guarded_client.Delete(path.c_str(), as(token));
+      return guarded_client.Get(path.c_str(), as(token));
+    };
+    for (const auto& [pattern, operations] :
+         SchemaValidator::published().document()["paths"].items()) {
+      for (const auto& [method, operation] : operations.items()) {
+        if (pattern == "/v1/health" || !operation.contains("responses")) continue;
+        contract.check(pattern, method, send(method, pattern, ""));  // 401
+        if (method != "get") contract.check(pattern, method, send(method, pattern, "reader"));
+      }
+    }
+    contract.check("/metrics", "get", send("get", "/metrics", "alice"));  // 403: not an admin
+    // Alice's one computation holds her share: her next ones are 429 while others could run.
+    guarded.march->hold_computations = true;
+    int held_status = 0;
+    std::thread held([&] {
+      httplib::Client other = guarded.client();
+      const auto result = other.Post("/v1/coefficients", as("alice"), coefficients_request().dump(),
+                                     "application/json");
+      held_status = result ? result->status : -1;
+    });
+    while (guarded.march->computations_started == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    for (const auto& [pattern, body] :
+         {std::pair{"/v1/coefficients", coefficients_request()},
+          std::pair{"/v1/fits", fit_request()}, std::pair{"/v1/stability", stability_request()},
+          std::pair{"/v1/flutter", flutter_request()},
+          std::pair{"/v1/forced-response", forced_response_request()},
+          std::pair{"/v1/forces", forces_request()}}) {
+      const httplib::Result refused = send("post", pattern, "alice", body.dump());
+      REQUIRE(refused);
+      CHECK(refused->status == 429);
+      contract.check(pattern, "post", refused);
+    }
+    guarded.march->hold_computations = false;
+    held.join();
+    CHECK(held_status == 200);
+  }
+
   // Together, the sections answer every status the document declares.
   static std::set<Exchange> covered;
   covered.insert(contract.covered().begin(), contract.covered().end());
   static int sections = 0;
-  if (++sections == 4) {
+  if (++sections == 5) {
     std::set<Exchange> missing;
     for (const Exchange& exchange : contract.declared()) {
       if (covered.count(exchange) == 0) missing.insert(exchange);

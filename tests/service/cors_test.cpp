@@ -65,6 +65,7 @@ TEST_CASE("a listed origin's preflight is answered without a token", "[cors]") {
   CHECK(preflight.status == 204);
   CHECK(preflight.body.empty());
   CHECK(header(preflight, "Access-Control-Allow-Origin") == std::optional<std::string>(kTool));
+  CHECK(preflight.headers.count("Access-Control-Allow-Origin") == 1);  // browsers refuse two
   CHECK(header(preflight, "Access-Control-Allow-Methods") ==
         std::optional<std::string>("GET, HEAD, POST, OPTIONS"));
   const std::string allowed = header(preflight, "Access-Control-Allow-Headers").value_or("");
@@ -79,6 +80,7 @@ TEST_CASE("a listed origin's preflight is answered without a token", "[cors]") {
   const HttpResponse listed = call(test.app, "GET", "/v1/jobs", "", headers);
   CHECK(listed.status == 200);
   CHECK(header(listed, "Access-Control-Allow-Origin") == std::optional<std::string>(kTool));
+  CHECK(listed.headers.count("Access-Control-Allow-Origin") == 1);
   const HttpResponse refused = call(test.app, "GET", "/v1/jobs", "", {{"Origin", kTool}});
   CHECK(refused.status == 401);
   CHECK(header(refused, "Access-Control-Allow-Origin") == std::optional<std::string>(kTool));

@@ -178,9 +178,12 @@ TEST_CASE("API tokens are an optional bearer scheme; 401 and 403 are declared", 
   CHECK(openapi()["security"] == json::parse(R"([{}, {"bearerToken": []}])"));
   for_each_operation([&](const json& op, const std::string& method, const std::string& path) {
     INFO(method << " " << path);
+    // Every route but health needs a token; read is the lowest role, so only writes and
+    // restricted metrics can be refused for the role (403).
     const bool open = path == "/v1/health";
+    const bool ranked = method != "get" || path == "/metrics";
     CHECK(op["responses"].contains("401") != open);
-    CHECK(op["responses"].contains("403") != open);
+    CHECK(op["responses"].contains("403") == ranked);
   });
   CHECK(has_header(response("get", "/v1/jobs", "401"), "WWW-Authenticate"));
 }
