@@ -50,6 +50,11 @@ void check_coefficient_envelope(const Cascade& cascade, double max_abs_reduced_f
                      "elastic_axis " + text(cascade.elastic_axis) + " must lie within " +
                          text(envelope.max_elastic_axis_offset) + " chords of mid-chord");
   }
+  if (!(cascade.mach >= 0.0 && cascade.mach <= envelope.max_mach)) {
+    throw InputError("cascade/mach", "mach " + text(cascade.mach) +
+                                         " is outside the solver's envelope 0 <= mach <= " +
+                                         text(envelope.max_mach) + " (subsonic flow)");
+  }
   if (!(max_abs_reduced_frequency <= envelope.max_reduced_frequency)) {
     throw InputError("reduced_frequencies", "|k| = " + text(max_abs_reduced_frequency) +
                                                 " is outside the solver's envelope |k| <= " +

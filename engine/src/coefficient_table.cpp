@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "compressible_solver.h"
 #include "indicial/coefficient_envelope.h"
 #include "indicial/coefficients.h"
 #include "indicial/input_error.h"
@@ -172,6 +173,9 @@ CoefficientTable coefficient_table(const Cascade& cascade, const std::vector<dou
   double k_max = 0.0;
   for (double k : reduced_frequencies) k_max = std::max(k_max, std::abs(k));
   check_coefficient_envelope(cascade, k_max);
+  if (cascade.mach > 0.0) {
+    return compressible_coefficient_table(cascade, ibpas, reduced_frequencies, options);
+  }
 
   std::set<double> solved_ibpas;  // negative k are solved at the mirrored phase angle
   for (double ibpa : ibpas) {

@@ -19,6 +19,7 @@ struct CoefficientEnvelope {
   double max_pitch_chord_ratio = 1000.0;
   double max_elastic_axis_offset = 10.0;  // |x_ea/c - 0.5| <= this
   double max_reduced_frequency = 100.0;   // |k| <= this
+  double max_mach = 0.95;                 // 0 <= M <= this (the acoustic mode sums grow as M -> 1)
   int max_terms = 270;                    // Galerkin terms the automatic choice may reach
   // Kernel evaluations of one solver set-up anywhere inside the envelope (SolverWork), reached
   // at h = 0.1, R = 1000 (s/c = 10, stagger 89.43 deg), |k| = 100 and the most terms.
@@ -28,7 +29,8 @@ struct CoefficientEnvelope {
 inline constexpr CoefficientEnvelope kCoefficientEnvelope{};
 
 // Throws InputError naming "cascade/pitch_chord_ratio", "cascade/stagger_deg",
-// "cascade/elastic_axis" or "reduced_frequencies" with the envelope when the input is outside.
+// "cascade/elastic_axis", "cascade/mach" or "reduced_frequencies" with the envelope when the input
+// is outside.
 void check_coefficient_envelope(const Cascade& cascade, double max_abs_reduced_frequency);
 
 // The Galerkin terms the automatic resolution starts from: 24, 32 or 48 for h >= 0.75, 0.4, 0.25,
