@@ -9,7 +9,7 @@ double radians(double degrees) { return degrees * kPi / 180.0; }
 
 CascadeInput read_cascade(const ObjectReader& request) {
   const ObjectReader cascade =
-      request.object("cascade", {"stagger_deg", "pitch_chord_ratio", "elastic_axis"});
+      request.object("cascade", {"stagger_deg", "pitch_chord_ratio", "elastic_axis", "mach"});
   const double stagger_deg = cascade.number("stagger_deg");
   require(std::abs(stagger_deg) < 90.0, cascade.pointer_to("stagger_deg"),
           "must lie strictly between -90 and 90 degrees");
@@ -19,7 +19,16 @@ CascadeInput read_cascade(const ObjectReader& request) {
   const double elastic_axis = cascade.number_or("elastic_axis", 0.5);
   require(std::abs(elastic_axis - 0.5) <= 10.0, cascade.pointer_to("elastic_axis"),
           "must lie within 10 chords of mid-chord");
-  return {Cascade{radians(stagger_deg), pitch, elastic_axis}, stagger_deg};
+  const double mach = cascade.number_or("mach", 0.0);
+  require(mach >= 0.0 && mach < 1.0, cascade.pointer_to("mach"),
+          "must satisfy 0 <= mach < 1 (subsonic flow)");
+  return {Cascade{radians(stagger_deg), pitch, elastic_axis, mach}, stagger_deg};
+}
+
+void require_incompressible(const CascadeInput& cascade) {
+  require(cascade.geometry.mach == 0.0, "/cascade/mach",
+          "time-domain models are incompressible only in this version: fits, jobs, stability, "
+          "flutter and forced response need mach 0 (coefficients accept 0 <= mach <= 0.95)");
 }
 
 RotorSelection read_rotor(const ObjectReader& request, const Limits& limits, bool allow_ibpa_list) {
@@ -47,7 +56,8 @@ RotorSelection read_rotor(const ObjectReader& request, const Limits& limits, boo
 nlohmann::json cascade_json(const CascadeInput& cascade) {
   return {{"stagger_deg", cascade.stagger_deg},
           {"pitch_chord_ratio", cascade.geometry.pitch_chord_ratio},
-          {"elastic_axis", cascade.geometry.elastic_axis}};
+          {"elastic_axis", cascade.geometry.elastic_axis},
+          {"mach", cascade.geometry.mach}};
 }
 
 nlohmann::json conventions_json() {

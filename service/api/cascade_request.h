@@ -24,8 +24,12 @@ struct CascadeInput {
   double stagger_deg = 0.0;
 };
 
-// request["cascade"]: stagger_deg in (-90, 90), pitch_chord_ratio > 0, elastic_axis.
+// request["cascade"]: stagger_deg in (-90, 90), pitch_chord_ratio > 0, elastic_axis,
+// mach in [0, 1) (default 0).
 CascadeInput read_cascade(const ObjectReader& request);
+
+// Refuses (422 at /cascade/mach) a compressible cascade where a time-domain model is needed.
+void require_incompressible(const CascadeInput& cascade);
 
 // request["blades"] or request["ibpa_deg"] (exactly one; blades only when ibpa_deg is not allowed).
 RotorSelection read_rotor(const ObjectReader& request, const Limits& limits, bool allow_ibpa_list);

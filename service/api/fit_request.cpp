@@ -117,6 +117,7 @@ FitRequest read_fit_request(const nlohmann::json& body, const Limits& limits) {
   const ObjectReader request(body, "", {"cascade", "blades", "ibpa_deg", "fit", "options"});
   FitRequest parsed;
   parsed.cascade = read_cascade(request);
+  require_incompressible(parsed.cascade);
   parsed.rotor = read_rotor(request, limits, true);
   parsed.settings = read_fit_settings(request, parsed.auto_poles);
   return parsed;
@@ -143,7 +144,10 @@ nlohmann::json fit_settings_json(const FitRequest& request) {
 }
 
 nlohmann::json fit_identity(const FitRequest& request) {
-  nlohmann::json identity = {{"cascade", cascade_json(request.cascade)},
+  nlohmann::json cascade = cascade_json(request.cascade);
+  // Mach is part of the geometry; at its default the identity stays that of earlier versions.
+  if (request.cascade.geometry.mach == 0.0) cascade.erase("mach");
+  nlohmann::json identity = {{"cascade", cascade},
                              {"ibpa_deg", request.rotor.ibpas_deg},
                              {"fit", fit_settings_json(request)},
                              {"terms", requested_terms_json(request)},

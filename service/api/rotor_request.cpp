@@ -88,6 +88,7 @@ bool is_mistuned(const std::vector<BladeProperties>& blades) {
 RotorSource read_rotor_source(const ObjectReader& request, const Limits& limits) {
   RotorSource source;
   source.cascade = read_cascade(request);
+  require_incompressible(source.cascade);
   source.blades = request.integer("blades", 1, limits.max_blades);
   if (request.has("fit_id")) {
     require(!request.has("fit"), request.pointer_to("fit_id"),
