@@ -1,0 +1,52 @@
+// Times full coefficient tables at M = 0.5 against M = 0: B = 4 IBPAs x 101 reduced frequencies
+// on [-10, 10] (four coefficients each), reference cascade (stagger 30 deg, s/c 1), one thread.
+// Prints the median CPU time of several repeats and the ratio.
+#include <time.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "indicial/coefficient_envelope.h"
+#include "indicial/coefficients.h"
+
+namespace {
+
+double thread_cpu_milliseconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return now.tv_sec * 1e3 + now.tv_nsec * 1e-6;
+}
+
+double median_milliseconds(int repeats, const indicial::Cascade& cascade,
+                           const std::vector<double>& frequencies) {
+  std::vector<double> times;
+  for (int r = 0; r < repeats; ++r) {
+    const double start = thread_cpu_milliseconds();
+    const auto rows =
+        indicial::coefficient_table(cascade, indicial::rotor_ibpas(4), frequencies).rows;
+    const double stop = thread_cpu_milliseconds();
+    if (rows.empty()) return -1.0;
+    times.push_back(stop - start);
+  }
+  std::nth_element(times.begin(), times.begin() + repeats / 2, times.end());
+  return times[repeats / 2];
+}
+
+}  // namespace
+
+int main() {
+  std::vector<double> frequencies;
+  for (int i = 0; i < 101; ++i) frequencies.push_back(-10.0 + 0.2 * i);
+  indicial::Cascade cascade{30.0 * indicial::kPi / 180.0, 1.0, 0.5};
+  const double incompressible = median_milliseconds(11, cascade, frequencies);
+  cascade.mach = 0.5;
+  const double compressible = median_milliseconds(3, cascade, frequencies);
+  std::printf("coefficient tables, B = 4 x 101 frequencies on [-10, 10], median CPU time\n");
+  std::printf("  M = 0   (terms %d): %10.2f ms\n", indicial::initial_galerkin_terms(cascade),
+              incompressible);
+  std::printf("  M = 0.5 (terms %d): %10.2f ms  (%.1f x)\n",
+              indicial::initial_galerkin_terms(cascade), compressible,
+              compressible / incompressible);
+  return 0;
+}
