@@ -76,12 +76,12 @@ CompressibleKernel::CompressibleKernel(const Cascade& cascade, double ibpa,
                            " (an acoustic resonance of the cascade): the coefficients are "
                            "evaluated off it only; move k by more than 1e-8 relative");
     }
-    nodes_.push_back(node(sigma, k, 1.0));
+    direct_.push_back(node(sigma, k, 1.0));
     lowest = std::min(lowest, sigma);
     highest = std::max(highest, sigma);
   }
-  add_tail(highest + 0.5 * h, 1.0, k, closest);
-  add_tail(lowest - 0.5 * h, -1.0, k, closest);
+  add_tail(highest + 0.5 * h, 1.0, k, closest, tails_[0]);
+  add_tail(lowest - 0.5 * h, -1.0, k, closest, tails_[1]);
 
   // Wake: -(c k^2/s) sum_r 1/((sigma_r - z1)(sigma_r - z2)), z = -k sin xi +- j k cos xi, with
   // sum_r 1/(sigma_r - z) = (s/2) cot((beta - s z)/2).
@@ -151,7 +151,8 @@ CompressibleKernel::Node CompressibleKernel::node(double sigma, double k, double
 //   sum_r g(sigma_r) = (1/h) int g d sigma + direction (h/24) g'(start),
 // the integral on sigma = start e^v with Gauss-Legendre panels in v up to where
 // exp(-Im(a) closest) is negligible.
-void CompressibleKernel::add_tail(double start, double direction, double k, double closest) {
+void CompressibleKernel::add_tail(double start, double direction, double k, double closest,
+                                  std::vector<Node>& tail) {
   const double h = 2.0 * kPi / pitch_;
   const double decay = b_ * cos_ / b2_axial_;  // Im(a)/|sigma| for large |sigma|
   const double farthest = kNegligible / (decay * closest);
@@ -164,41 +165,109 @@ void CompressibleKernel::add_tail(double start, double direction, double k, doub
   const QuadratureRule rule = composite_gauss_legendre(kTailRulePoints, panels, 0.0, span);
   for (std::size_t i = 0; i < rule.nodes.size(); ++i) {
     const double magnitude = from * std::exp(rule.nodes[i]);
-    nodes_.push_back(node(direction * magnitude, k, rule.weights[i] * magnitude / h));
+    tail.push_back(node(direction * magnitude, k, rule.weights[i] * magnitude / h));
   }
   const double step = 1e-3 * h;
   const double slope_weight = direction * h / 24.0 / (2.0 * step);
-  nodes_.push_back(node(start + step, k, slope_weight));
-  nodes_.push_back(node(start - step, k, -slope_weight));
+  direct_.push_back(node(start + step, k, slope_weight));
+  direct_.push_back(node(start - step, k, -slope_weight));
 }
 
 CompressibleKernel::Complex CompressibleKernel::steady_others(double x0) const {
   return -b_ / (2.0 * kPi) * steady_.others(x0);
 }
 
-CompressibleKernel::Complex CompressibleKernel::acoustic_sum(double x0,
-                                                             bool unsteady_minus_steady) const {
-  Complex sum(0.0);
+CompressibleKernel::Complex CompressibleKernel::sum(const std::vector<Node>& nodes, double x0,
+                                                    bool unsteady_minus_steady,
+                                                    bool ordered) const {
+  Complex total(0.0);
   const bool downstream = x0 > 0.0;
-  for (const Node& n : nodes_) {
+  for (const Node& n : nodes) {
     const Complex a = downstream ? n.down_wavenumber : n.up_wavenumber;
     const Complex a0 = downstream ? n.steady_down_wavenumber : n.steady_up_wavenumber;
-    const double decay = std::min(a.imag() * x0, a0.imag() * x0);
-    if (decay > kNegligible) continue;
+    if (std::min(a.imag() * x0, a0.imag() * x0) > kNegligible) {
+      if (ordered) break;
+      continue;
+    }
     Complex term = (downstream ? n.down_amplitude : n.up_amplitude) * std::exp(kI * a * x0);
     if (unsteady_minus_steady) {
       term -=
           (downstream ? n.steady_down_amplitude : n.steady_up_amplitude) * std::exp(kI * a0 * x0);
     }
-    sum += n.weight * term;
+    total += n.weight * term;
   }
-  return -kI / pitch_ * sum;
+  return total;
+}
+
+CompressibleKernel::Complex CompressibleKernel::acoustic_sum(double x0,
+                                                             bool unsteady_minus_steady) const {
+  const Complex total = sum(direct_, x0, unsteady_minus_steady, false) +
+                        sum(tails_[0], x0, unsteady_minus_steady, true) +
+                        sum(tails_[1], x0, unsteady_minus_steady, true);
+  return -kI / pitch_ * total;
+}
+
+CompressibleKernel::Complex CompressibleKernel::local_terms(double x0) const {
+  const double logarithm = std::log(std::abs(x0));
+  const Complex wake = x0 > 0.0 ? wake_ * std::exp(-kI * k_ * x0) : Complex(0.0);
+  return wake - log_ * logarithm - x_log_ * x0 * logarithm;
 }
 
 CompressibleKernel::Complex CompressibleKernel::remainder(double x0) const {
-  const double logarithm = std::log(std::abs(x0));
-  const Complex wake = x0 > 0.0 ? wake_ * std::exp(-kI * k_ * x0) : Complex(0.0);
-  return acoustic_sum(x0, true) + wake - log_ * logarithm - x_log_ * x0 * logarithm;
+  return acoustic_sum(x0, true) + local_terms(x0);
+}
+
+Eigen::MatrixXcd CompressibleKernel::remainder_matrix(const std::vector<double>& field,
+                                                      const std::vector<double>& source) const {
+  // exp(-j a xi) stays far from overflow while |Im a| <= kSeparable on the unit chord.
+  constexpr double kSeparable = 300.0;
+  const Eigen::Index rows = static_cast<Eigen::Index>(field.size());
+  const Eigen::Index columns = static_cast<Eigen::Index>(source.size());
+  Eigen::MatrixXcd sums = Eigen::MatrixXcd::Zero(rows, columns);
+  std::vector<Node> per_pair;
+  auto exponentials = [](Complex a, const std::vector<double>& points, double sign) {
+    Eigen::VectorXcd e(static_cast<Eigen::Index>(points.size()));
+    for (std::size_t i = 0; i < points.size(); ++i) e(i) = std::exp(sign * kI * a * points[i]);
+    return e;
+  };
+  for (const Node& n : direct_) {
+    const double rate = std::max(
+        {std::abs(n.down_wavenumber.imag()), std::abs(n.up_wavenumber.imag()),
+         std::abs(n.steady_down_wavenumber.imag()), std::abs(n.steady_up_wavenumber.imag())});
+    if (rate > kSeparable) {
+      per_pair.push_back(n);
+      continue;
+    }
+    const Eigen::VectorXcd down = n.down_amplitude * exponentials(n.down_wavenumber, field, 1.0);
+    const Eigen::VectorXcd down_source = exponentials(n.down_wavenumber, source, -1.0);
+    const Eigen::VectorXcd up = n.up_amplitude * exponentials(n.up_wavenumber, field, 1.0);
+    const Eigen::VectorXcd up_source = exponentials(n.up_wavenumber, source, -1.0);
+    const Eigen::VectorXcd steady_down =
+        n.steady_down_amplitude * exponentials(n.steady_down_wavenumber, field, 1.0);
+    const Eigen::VectorXcd steady_down_source =
+        exponentials(n.steady_down_wavenumber, source, -1.0);
+    const Eigen::VectorXcd steady_up =
+        n.steady_up_amplitude * exponentials(n.steady_up_wavenumber, field, 1.0);
+    const Eigen::VectorXcd steady_up_source = exponentials(n.steady_up_wavenumber, source, -1.0);
+    for (Eigen::Index j = 0; j < columns; ++j) {
+      for (Eigen::Index a = 0; a < rows; ++a) {
+        const Complex term = field[a] > source[j]
+                                 ? down(a) * down_source(j) - steady_down(a) * steady_down_source(j)
+                                 : up(a) * up_source(j) - steady_up(a) * steady_up_source(j);
+        sums(a, j) += n.weight * term;
+      }
+    }
+  }
+  Eigen::MatrixXcd result(rows, columns);
+  for (Eigen::Index j = 0; j < columns; ++j) {
+    for (Eigen::Index a = 0; a < rows; ++a) {
+      const double x0 = field[a] - source[j];
+      const Complex total = sums(a, j) + sum(per_pair, x0, true, false) +
+                            sum(tails_[0], x0, true, true) + sum(tails_[1], x0, true, true);
+      result(a, j) = -kI / pitch_ * total + local_terms(x0);
+    }
+  }
+  return result;
 }
 
 }  // namespace indicial

@@ -20,6 +20,7 @@
 // the integral on a logarithmic grid; the wake sums in closed form (cot of complex arguments).
 #pragma once
 
+#include <Eigen/Dense>
 #include <complex>
 #include <vector>
 
@@ -40,13 +41,20 @@ class CompressibleKernel {
   Complex steady_others(double x0) const;
   // The remainder of the split above at x0 != 0.
   Complex remainder(double x0) const;
+  // remainder(x_a - xi_b) for all pairs; the modes of moderate decay rate are summed as
+  // products exp(j a x_a) exp(-j a xi_b) (no exponential per pair).
+  Eigen::MatrixXcd remainder_matrix(const std::vector<double>& field,
+                                    const std::vector<double>& source) const;
   // The sum -(j/s) sum_r T_r(x0) over the modes and tails (tests compare it with the split).
   Complex acoustic_sum(double x0, bool unsteady_minus_steady) const;
 
-  double compressibility() const { return b_; }                  // b = sqrt(1 - M^2)
-  Complex log_coefficient() const { return log_; }               // j k / (2 pi b)
-  Complex x_log_coefficient() const { return x_log_; }           // C_2 / (2 pi)
-  int modes() const { return static_cast<int>(nodes_.size()); }  // terms summed, tails included
+  double compressibility() const { return b_; }         // b = sqrt(1 - M^2)
+  Complex log_coefficient() const { return log_; }      // j k / (2 pi b)
+  Complex x_log_coefficient() const { return x_log_; }  // C_2 / (2 pi)
+  // Terms summed, tail nodes included.
+  int modes() const {
+    return static_cast<int>(direct_.size() + tails_[0].size() + tails_[1].size());
+  }
 
  private:
   // One wavenumber sigma of the sums: the acoustic roots at k and at k = 0 and its weight.
@@ -60,14 +68,21 @@ class CompressibleKernel {
     Complex down_wavenumber, down_amplitude, up_wavenumber, up_amplitude;
   };
   Roots roots(double sigma, double k) const;
+  // The wake minus the two logarithms at x0.
+  Complex local_terms(double x0) const;
   Node node(double sigma, double k, double weight) const;
-  void add_tail(double start, double direction, double k, double closest);
+  void add_tail(double start, double direction, double k, double closest, std::vector<Node>& tail);
+  // The weighted sum of the terms of `nodes` at x0; `ordered` nodes decay ever faster, so the
+  // sum stops at the first negligible one.
+  Complex sum(const std::vector<Node>& nodes, double x0, bool unsteady_minus_steady,
+              bool ordered) const;
 
   double mach_, cos_, sin_, pitch_, b_, b2_axial_;
   double k_;
-  double ibpa_;           // centred, (-pi, pi]
-  CascadeKernel steady_;  // of the Prandtl-Glauert equivalent cascade
-  std::vector<Node> nodes_;
+  double ibpa_;                 // centred, (-pi, pi]
+  CascadeKernel steady_;        // of the Prandtl-Glauert equivalent cascade
+  std::vector<Node> direct_;    // the modes near the cut-on band and the Euler-Maclaurin slopes
+  std::vector<Node> tails_[2];  // beyond them, sigma > 0 and sigma < 0, by growing |sigma|
   Complex wake_;  // -(j/s) sum_r of the wake terms: K_wake = wake_ exp(-j k x0) for x0 > 0
   Complex log_, x_log_;
 };

@@ -71,12 +71,7 @@ CompressibleSolver::CompressibleSolver(const Cascade& cascade, double ibpa, int 
 
 UnsteadyCoefficients CompressibleSolver::at(double k) const {
   const CompressibleKernel kernel(cascade_, ibpa_, k, closest_);
-  Eigen::MatrixXcd remainder(field_.size(), source_.size());
-  for (std::size_t a = 0; a < field_.size(); ++a) {
-    for (std::size_t j = 0; j < source_.size(); ++j) {
-      remainder(a, j) = kernel.remainder(field_[a] - source_[j]);
-    }
-  }
+  const Eigen::MatrixXcd remainder = kernel.remainder_matrix(field_, source_);
   evaluations_ += static_cast<std::int64_t>(remainder.size()) * kernel.modes();
   const Eigen::MatrixXcd system = steady_ + projector_ * remainder * basis_ +
                                   kernel.log_coefficient() * log_ +

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
+#include <vector>
 
 #include "compressible_kernel.h"
 #include "compressible_solver.h"
@@ -90,6 +91,19 @@ TEST_CASE("the kernel's remainder is continuous across the source point", "[comp
     const Complex slope_left = (kernel.remainder(-1e-5) - kernel.remainder(-1e-3)) / 0.99e-3;
     const Complex slope_right = (kernel.remainder(1e-3) - kernel.remainder(1e-5)) / 0.99e-3;
     CHECK(std::abs(slope_left - slope_right) < 0.02 * (1.0 + std::abs(slope_right)));
+  }
+}
+
+TEST_CASE("the remainder matrix sums the same terms as the pointwise remainder", "[compressible]") {
+  const std::vector<double> field = {0.01, 0.3, 0.77, 0.999};
+  const std::vector<double> source = {0.0105, 0.2, 0.78, 0.9985};
+  const CompressibleKernel kernel(reference_cascade(0.7), 1.1, 6.0, 4e-4);
+  const Eigen::MatrixXcd matrix = kernel.remainder_matrix(field, source);
+  for (std::size_t a = 0; a < field.size(); ++a) {
+    for (std::size_t b = 0; b < source.size(); ++b) {
+      const Complex pointwise = kernel.remainder(field[a] - source[b]);
+      CHECK(std::abs(matrix(a, b) - pointwise) < 1e-12 * (1.0 + std::abs(pointwise)));
+    }
   }
 }
 
