@@ -1,0 +1,75 @@
+// cascade.mach at the API: coefficients at M = 0.5, its range, the time-domain refusal and the
+// fit identity.
+#include <catch2/catch.hpp>
+#include <string>
+
+#include "app_fixture.h"
+#include "coefficients_request.h"
+#include "fit_request.h"
+
+using namespace indicial::service;
+using namespace indicial::service::testing;
+
+namespace {
+
+Json with_mach(Json request, double mach) {
+  request["cascade"]["mach"] = mach;
+  return request;
+}
+
+// The pointer of the RequestError `compute` throws ("none" when it does not).
+template <class Compute>
+std::string refused_at(Compute compute) {
+  try {
+    compute();
+  } catch (const RequestError& error) {
+    return error.errors().empty() ? "" : error.errors().front().pointer;
+  }
+  return "none";
+}
+
+}  // namespace
+
+TEST_CASE("coefficients at mach 0.5 are answered and differ from mach 0", "[mach]") {
+  const Limits limits;
+  const Json compressible = coefficients_document(with_mach(coefficients_request(), 0.5), limits);
+  const Json incompressible = coefficients_document(coefficients_request(), limits);
+  CHECK(compressible["cascade"]["mach"] == 0.5);
+  CHECK(incompressible["cascade"]["mach"] == 0.0);
+  REQUIRE(compressible["rows"].size() == incompressible["rows"].size());
+  const double lift = compressible["rows"][1]["C_Lh"]["re"];
+  const double lift_zero = incompressible["rows"][1]["C_Lh"]["re"];
+  CHECK(std::isfinite(lift));
+  CHECK(lift != lift_zero);
+}
+
+TEST_CASE("mach outside [0, 1) is refused at /cascade/mach", "[mach]") {
+  const Limits limits;
+  for (double mach : {-0.1, 1.0, 1.5}) {
+    CHECK(refused_at([&] {
+            read_coefficients_request(with_mach(coefficients_request(), mach), limits);
+          }) == "/cascade/mach");
+  }
+  // Inside [0, 1) but beyond the solver's envelope.
+  CHECK(refused_at([&] {
+          coefficients_document(with_mach(coefficients_request(), 0.97), limits);
+        }) == "/cascade/mach");
+}
+
+TEST_CASE("time-domain requests refuse mach > 0 at /cascade/mach", "[mach]") {
+  const Limits limits;
+  CHECK(refused_at([&] { read_fit_request(with_mach(fit_request(), 0.5), limits); }) ==
+        "/cascade/mach");
+  CHECK(refused_at([&] { read_fit_request(with_mach(fit_request(), 0.0), limits); }) == "none");
+}
+
+TEST_CASE("the fit identity carries mach only when it is not 0", "[mach]") {
+  const Limits limits;
+  FitRequest request = read_fit_request(fit_request(), limits);
+  const Json incompressible = fit_identity(request);
+  CHECK(!incompressible["cascade"].contains("mach"));
+  request.cascade.geometry.mach = 0.5;
+  const Json compressible = fit_identity(request);
+  CHECK(compressible["cascade"]["mach"] == 0.5);
+  CHECK(compressible != incompressible);
+}
