@@ -69,30 +69,40 @@ CompressibleSolver::CompressibleSolver(const Cascade& cascade, double ibpa, int 
   first_moment_ = position * basis_;
 }
 
-UnsteadyCoefficients CompressibleSolver::at(double k) const {
+Eigen::MatrixXcd CompressibleSolver::pressure_jumps(double k,
+                                                    const Eigen::MatrixXcd& upwash) const {
   const CompressibleKernel kernel(cascade_, ibpa_, k, closest_);
   const Eigen::MatrixXcd remainder = kernel.remainder_matrix(field_, source_);
   evaluations_ += static_cast<std::int64_t>(remainder.size()) * kernel.modes();
   const Eigen::MatrixXcd system = steady_ + projector_ * remainder * basis_ +
                                   kernel.log_coefficient() * log_ +
                                   kernel.x_log_coefficient() * x_log_;
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(system);
+  return Eigen::PartialPivLU<Eigen::MatrixXcd>(system).solve(projector_ * upwash);
+}
+
+// L = int dp, M = int dp (x - x_ea) (nose down positive).
+Complex CompressibleSolver::lift(const Eigen::VectorXcd& a) const { return (lift_ * a)(0); }
+
+Complex CompressibleSolver::moment(const Eigen::VectorXcd& a) const {
+  return Complex((first_moment_ * a)(0)) - cascade_.elastic_axis * lift(a);
+}
+
+UnsteadyCoefficients CompressibleSolver::at(double k) const {
   // Normal velocity of the blade: hdot = 1 (bending), alpha = 1: 1 + j k (x - x_ea) (pitch).
-  Eigen::VectorXcd uniform(field_.size());
-  Eigen::VectorXcd pitching(field_.size());
+  Eigen::MatrixXcd upwash(field_.size(), 2);
   for (std::size_t a = 0; a < field_.size(); ++a) {
-    uniform(a) = 1.0;
-    pitching(a) = 1.0 + kI * k * (field_[a] - cascade_.elastic_axis);
+    upwash(a, 0) = 1.0;
+    upwash(a, 1) = 1.0 + kI * k * (field_[a] - cascade_.elastic_axis);
   }
-  const Eigen::VectorXcd bending = lu.solve(projector_ * uniform);
-  const Eigen::VectorXcd pitch = lu.solve(projector_ * pitching);
-  // L = int dp, M = int dp (x - x_ea) (nose down positive).
-  const double x_ea = cascade_.elastic_axis;
-  auto lift = [&](const Eigen::VectorXcd& a) { return Complex((lift_ * a)(0)); };
-  auto moment = [&](const Eigen::VectorXcd& a) {
-    return Complex((first_moment_ * a)(0)) - x_ea * lift(a);
-  };
-  return {lift(bending), lift(pitch), moment(bending), moment(pitch)};
+  const Eigen::MatrixXcd a = pressure_jumps(k, upwash);
+  return {lift(a.col(0)), lift(a.col(1)), moment(a.col(0)), moment(a.col(1))};
+}
+
+CompressibleSolver::GustCoefficients CompressibleSolver::gust(double k) const {
+  Eigen::MatrixXcd upwash(field_.size(), 1);
+  for (std::size_t a = 0; a < field_.size(); ++a) upwash(a, 0) = -std::exp(-kI * k * field_[a]);
+  const Eigen::VectorXcd a = pressure_jumps(k, upwash).col(0);
+  return {lift(a), moment(a)};
 }
 
 }  // namespace indicial

@@ -25,11 +25,25 @@ class CompressibleSolver {
   // frequency.
   UnsteadyCoefficients at(double k) const;
 
+  // The lift and moment L = rho U c C_Lw W, M = rho U c^2 C_Mw W of a convected vortical gust
+  // whose upwash at blade m is W exp(j (k s + m beta - k x)): the blades induce -W exp(-j k x).
+  struct GustCoefficients {
+    std::complex<double> lift;    // C_Lw
+    std::complex<double> moment;  // C_Mw, about the elastic axis, nose down positive
+  };
+  GustCoefficients gust(double k) const;
+
   int terms() const { return terms_; }
   // Mode-sum terms evaluated so far (direct modes and tail nodes, over all field-source pairs).
   std::int64_t kernel_evaluations() const { return evaluations_; }
 
  private:
+  // The Glauert coefficients of the pressure jumps whose upwash is each column of `upwash`
+  // (samples at the field points) at k.
+  Eigen::MatrixXcd pressure_jumps(double k, const Eigen::MatrixXcd& upwash) const;
+  std::complex<double> lift(const Eigen::VectorXcd& a) const;
+  std::complex<double> moment(const Eigen::VectorXcd& a) const;
+
   Cascade cascade_;
   double ibpa_;
   int terms_;
