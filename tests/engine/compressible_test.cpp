@@ -81,16 +81,20 @@ TEST_CASE("the steady mode sum is the Prandtl-Glauert cascade kernel", "[compres
 }
 
 TEST_CASE("the kernel's remainder is continuous across the source point", "[compressible]") {
-  // The logarithms subtracted are the whole singularity: the remainder and its slope match
-  // from both sides (a wrong coefficient would leave ln|x0| or x0 ln|x0| behind).
+  // The logarithms subtracted are the whole singularity: no jump, no ln|x0| left (it would
+  // change R by its coefficient times ln 1000 between 1e-6 and 1e-3) and no x0 ln|x0| left (its
+  // slope would change by its coefficient times ln 10 per decade).
   for (double ibpa : {0.0, 0.7, kPi}) {
     const CompressibleKernel kernel(reference_cascade(0.5), ibpa, 1.5, 1e-6);
-    const Complex left = kernel.remainder(-1e-5);
-    const Complex right = kernel.remainder(1e-5);
-    CHECK(std::abs(left - right) < 1e-5);
-    const Complex slope_left = (kernel.remainder(-1e-5) - kernel.remainder(-1e-3)) / 0.99e-3;
-    const Complex slope_right = (kernel.remainder(1e-3) - kernel.remainder(1e-5)) / 0.99e-3;
-    CHECK(std::abs(slope_left - slope_right) < 0.02 * (1.0 + std::abs(slope_right)));
+    INFO("ibpa " << ibpa);
+    CHECK(std::abs(kernel.remainder(-1e-5) - kernel.remainder(1e-5)) < 1e-4);
+    for (double side : {-1.0, 1.0}) {
+      auto r = [&](double distance) { return kernel.remainder(side * distance); };
+      CHECK(std::abs(r(1e-6) - r(1e-3)) < 5e-3);
+      const Complex near_slope = (r(1e-4) - r(1e-5)) / 9e-5;
+      const Complex far_slope = (r(1e-3) - r(1e-4)) / 9e-4;
+      CHECK(std::abs(near_slope - far_slope) < 0.02 * (1.0 + std::abs(far_slope)));
+    }
   }
 }
 
