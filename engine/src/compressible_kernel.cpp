@@ -70,11 +70,11 @@ CompressibleKernel::CompressibleKernel(const Cascade& cascade, double ibpa,
     const bool resonant =
         std::abs(discriminant) <= 1e-10 * (b2_axial_ * sigma * sigma + mach_ * mach_ * w * w);
     if (resonant && !(sigma == 0.0 && k == 0.0)) {
-      throw InputError("reduced_frequencies",
-                       "k = " + text(k) +
-                           " is the cut-on frequency of acoustic mode r = " + std::to_string(r) +
-                           " (an acoustic resonance of the cascade): the coefficients are "
-                           "evaluated off it only; move k by more than 1e-8 relative");
+      throw InputError(
+          "reduced_frequencies",
+          "k = " + text(k) + " is the cut-on frequency of acoustic mode r = " + std::to_string(r) +
+              " (an acoustic resonance of the cascade): the coefficients are "
+              "evaluated off it only (|lambda_r^2| > 1e-10 of its terms); move k slightly");
     }
     direct_.push_back(node(sigma, k, 1.0));
     lowest = std::min(lowest, sigma);
