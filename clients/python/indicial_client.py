@@ -21,7 +21,7 @@ As a command line tool (request documents as in clients/examples, "-" reads stdi
     indicial-client forces req.json
     indicial-client jobs --limit 5
     indicial-client result JOB_ID --format csv -o result.csv
-    indicial-client plot JOB_ID -o plot.svg
+    indicial-client plot JOB_ID -o plot.svg [--forces]
     indicial-client health
 
 The default URL is $INDICIAL_URL, else http://127.0.0.1:8080. Documents are printed as
@@ -209,9 +209,10 @@ class Client:
         with numpy.load(io.BytesIO(self.result_bytes(job_id, "npz"))) as archive:
             return {name: archive[name] for name in archive.files}
 
-    def plot(self, job_id):
-        """The job's time histories as SVG text."""
-        _, _, payload = self.request("GET", self._job_path(job_id) + "/plot.svg")
+    def plot(self, job_id, forces=False):
+        """The job's time histories as SVG text; with `forces`, lift and moment too."""
+        path = self._job_path(job_id) + "/plot.svg" + ("?forces=true" if forces else "")
+        _, _, payload = self.request("GET", path)
         return payload.decode("utf-8")
 
     def cancel(self, job_id):
@@ -263,6 +264,7 @@ def build_parser():
     plot = commands.add_parser("plot", help="save the SVG picture of a job's histories")
     plot.add_argument("id", help="job id")
     plot.add_argument("-o", "--output", required=True, help="the .svg file to write")
+    plot.add_argument("--forces", action="store_true", help="draw lift and moment too")
     for name, what in (("jobs", "list jobs (newest first)"), ("fits", "list stored fits")):
         listing = commands.add_parser(name, help=what)
         listing.add_argument("--limit", type=int, default=None, help="at most this many (1-100)")
@@ -280,7 +282,8 @@ def read_request(path, stdin=None):
 
 
 class ProgressLine:
-    """Draws "job ID running 42%" on one line of a terminal, rewritten at every poll."""
+    """Draws "job ID running marching 42% ETA 12s" on one line of a terminal, rewritten at every
+    poll."""
 
     def __init__(self, stream):
         self.stream = stream
@@ -289,8 +292,12 @@ class ProgressLine:
     def __call__(self, job):
         if not self.stream.isatty():
             return
-        line = "job {} {} {:3.0f}%".format(job.get("id"), job.get("status"),
-                                          100.0 * (job.get("progress") or 0.0))
+        line = "job {} {}".format(job.get("id"), job.get("status"))
+        if job.get("phase"):
+            line += " " + job["phase"]
+        line += " {:3.0f}%".format(100.0 * (job.get("progress") or 0.0))
+        if job.get("eta_seconds") is not None:
+            line += " ETA {:.0f}s".format(job["eta_seconds"])
         self.stream.write("\r\033[K" + line)
         self.stream.flush()
         self.drawn = True
@@ -337,7 +344,7 @@ def run(args, client):
         write_output(client.result_bytes(args.id, args.format), args.output)
         return None
     if command == "plot":
-        write_output(client.plot(args.id).encode("utf-8"), args.output)
+        write_output(client.plot(args.id, forces=args.forces).encode("utf-8"), args.output)
         return None
     if command in ("job", "cancel"):
         return getattr(client, command)(args.id)

@@ -146,7 +146,9 @@ class StubService(BaseHTTPRequestHandler):
         self.wfile.write(body)
 
     def job(self, status):
+        running = status == "running"
         return {"id": "j1", "status": status, "progress": 1.0 if status == "succeeded" else 0.5,
+                "phase": "marching" if running else None, "eta_seconds": 12.3 if running else None,
                 "created": "2024-05-01T12:00:00Z", "started": None, "finished": None,
                 "error": None, "links": {"self": "/v1/jobs/j1", "result": "/v1/jobs/j1/result",
                                          "plot": "/v1/jobs/j1/plot.svg"}}
@@ -174,6 +176,8 @@ class StubService(BaseHTTPRequestHandler):
                             "timing": {"march_seconds": 0.0, "steps": 1}})
         elif self.path == "/v1/jobs/j1/plot.svg":
             self.send_raw(200, b"<svg/>", "image/svg+xml")
+        elif self.path == "/v1/jobs/j1/plot.svg?forces=true":
+            self.send_raw(200, b"<svg><!-- forces --></svg>", "image/svg+xml")
         elif self.path.split("?")[0] == "/v1/jobs":
             self.send(200, {"items": [self.job("succeeded")] * 3, "next_cursor": self.path})
         else:
@@ -247,6 +251,10 @@ class StubServiceTest(unittest.TestCase):
             self.assertEqual(self.run_main("result", "j1", "--format", "csv", "-o", csv_path),
                              (0, "", ""))
             self.assertEqual(self.run_main("plot", "j1", "-o", svg_path), (0, "", ""))
+            self.assertEqual(pathlib.Path(svg_path).read_text(), "<svg/>")
+            self.assertEqual(self.run_main("plot", "j1", "--forces", "-o", svg_path), (0, "", ""))
+            self.assertEqual(pathlib.Path(svg_path).read_text(), "<svg><!-- forces --></svg>")
+            self.assertEqual(self.run_main("plot", "j1", "-o", svg_path), (0, "", ""))
             self.assertEqual(pathlib.Path(csv_path).read_bytes(), b"t_s,h_0_m\r\n0.0,0.002\r\n")
             self.assertEqual(pathlib.Path(svg_path).read_text(), "<svg/>")
 
@@ -261,7 +269,7 @@ class StubServiceTest(unittest.TestCase):
             line = indicial_client.ProgressLine(stream)
             self.client.wait("j1", timeout=60, on_progress=line)
             line.close()
-        self.assertIn("\r\033[Kjob j1 running  50%", terminal.getvalue())
+        self.assertIn("\r\033[Kjob j1 running marching  50% ETA 12s", terminal.getvalue())
         self.assertTrue(terminal.getvalue().endswith("job j1 succeeded 100%\n"))
         self.assertEqual(log.getvalue(), "")
 

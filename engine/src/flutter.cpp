@@ -12,9 +12,10 @@
 namespace indicial {
 namespace {
 
-// A mode's blade motion scaled by the square roots of the stiffnesses, (sqrt(K_h) h, sqrt(K_a)
-// alpha) in SI: its squared entries are the strain energies of bending and torsion.
-using Motion = Eigen::Vector2cd;
+// A mode's motion in the traveling waves it lives in, per wave (H, A) scaled by the square roots
+// of the mean blade's stiffnesses, (sqrt(K_h) H, sqrt(K_a) A) in SI: its squared entries are the
+// strain energies of bending and torsion.
+using Motion = Eigen::VectorXcd;
 
 // An eigenvalue is static (zero frequency) when |Im| is below this share of its modulus.
 constexpr double kStaticShare = 1e-8;
@@ -33,25 +34,53 @@ struct WaveSolution {
   bool static_unstable = false;  // a real eigenvalue with Re > 0
 };
 
+// The traveling waves solved as one system: one wave of a tuned rotor, or all of a mistuned one
+// (its mistuning couples them). `real`: the system is similar to a real one (beta = 0 or pi of a
+// tuned rotor, or the whole rotor), so its determinant is real.
+struct WaveGroup {
+  std::vector<int> waves;
+  bool real = false;
+};
+
+std::vector<WaveGroup> wave_groups(int blades, bool mistuned) {
+  std::vector<WaveGroup> groups;
+  if (mistuned) {
+    WaveGroup rotor{std::vector<int>(blades), true};
+    for (int l = 0; l < blades; ++l) rotor.waves[l] = l;
+    return {rotor};
+  }
+  for (int l = 0; l < blades; ++l) groups.push_back({{l}, l == 0 || 2 * l == blades});
+  return groups;
+}
+
+// The mean of the blades' stiffnesses [K_h, K_a] in SI.
+Eigen::Vector2d mean_stiffness(const std::vector<BladeProperties>& blades) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const BladeProperties& blade : blades) {
+    mean += Eigen::Vector2d(blade.bending_stiffness, blade.torsion_stiffness);
+  }
+  return mean / static_cast<double>(blades.size());
+}
+
 class WaveSolver {
  public:
-  WaveSolver(const BladeProperties& blade, const RotorAeroModel& model,
+  WaveSolver(const std::vector<BladeProperties>& blades, const RotorAeroModel& model,
              const FlutterOptions& options)
-      : blade_(blade),
+      : blades_(blades),
         options_(options),
         aero_(realise(model, options.coupling, model.blades())),
-        energy_scale_(std::sqrt(blade.bending_stiffness) * options.chord,
-                      std::sqrt(blade.torsion_stiffness)) {}
+        energy_scale_(
+            mean_stiffness(blades).cwiseSqrt().cwiseProduct(Eigen::Vector2d(options.chord, 1.0))) {}
 
   FlowConditions flow_at(double velocity) const {
     return {options_.density, velocity, options_.chord};
   }
 
-  WaveSolution solve(int l, double velocity) {
+  WaveSolution solve(const WaveGroup& group, double velocity) {
     const FlowConditions flow = flow_at(velocity);
-    const detail::RotorStructure structure(std::vector<BladeProperties>(aero_.blades, blade_), flow,
-                                           aero_.blades);
-    const detail::Eigensystem eigen = detail::solve(detail::assemble(structure, aero_, {l}));
+    const detail::RotorStructure structure(blades_, flow, aero_.blades);
+    const detail::AeroelasticSystem system = detail::assemble(structure, aero_, group.waves);
+    const detail::Eigensystem eigen = detail::solve(system);
     ++solves_;
     WaveSolution solution;
     Complex phase = 1.0;
@@ -61,8 +90,11 @@ class WaveSolver {
       const bool is_static = std::abs(lambda.imag()) <= kStaticShare * std::abs(lambda);
       if (is_static && lambda.real() > 0.0) solution.static_unstable = true;
       if (!eigen.structural[k] || is_static || lambda.imag() < 0.0) continue;
-      const Motion motion(energy_scale_[0] * eigen.eigenvectors(0, k),
-                          energy_scale_[1] * eigen.eigenvectors(1, k));
+      Motion motion(2 * system.waves());
+      for (int w = 0; w < system.waves(); ++w) {
+        motion[2 * w] = energy_scale_[0] * eigen.eigenvectors(system.offset[w], k);
+        motion[2 * w + 1] = energy_scale_[1] * eigen.eigenvectors(system.offset[w] + 1, k);
+      }
       WaveMode mode{detail::mode_of(lambda, eigen.share[k], flow), motion};
       if (!std::isfinite(mode.mode.damping_ratio) || !std::isfinite(mode.mode.frequency_hz)) {
         throw InputError("structure", "a mode of this structure and flow is not a finite number");
@@ -80,17 +112,30 @@ class WaveSolver {
   int solves() const { return solves_; }
 
  private:
-  BladeProperties blade_;
+  std::vector<BladeProperties> blades_;
   const FlutterOptions& options_;
   AeroStateSpace aero_;
-  Eigen::Vector2d energy_scale_;  // from the engine's (h / c, alpha) to Motion
+  Eigen::Vector2d energy_scale_;  // from the engine's (H / c, A) to Motion
   int solves_ = 0;
 };
 
-// K_h |h|^2 / (K_h |h|^2 + K_a |alpha|^2): the share of the strain energy in bending.
+// K_h |H|^2 / (K_h |H|^2 + K_a |A|^2) over the waves: the share of the strain energy in bending.
 double bending_share(const Motion& motion) {
+  double bending = 0.0;
+  for (Eigen::Index w = 0; 2 * w < motion.size(); ++w) bending += std::norm(motion[2 * w]);
   const double total = motion.squaredNorm();
-  return total > 0.0 ? std::norm(motion[0]) / total : 0.0;
+  return total > 0.0 ? bending / total : 0.0;
+}
+
+// The wave of `group` that carries the largest share of the motion's strain energy.
+int dominant_wave(const WaveGroup& group, const Motion& motion) {
+  int best = 0;
+  for (int w = 1; w < static_cast<int>(group.waves.size()); ++w) {
+    if (motion.segment<2>(2 * w).squaredNorm() > motion.segment<2>(2 * best).squaredNorm()) {
+      best = w;
+    }
+  }
+  return group.waves[best];
 }
 
 // The modal assurance criterion |a^H b|^2 / (|a|^2 |b|^2): 1 for the same motion.
@@ -162,6 +207,15 @@ std::string degrees_text(double radians) {
   return text.str();
 }
 
+// "IBPA 90 deg, mode 1" of a tuned rotor, "rotor mode 3 (mostly IBPA 90 deg)" of a mistuned one.
+std::string curve_name(const FlutterAnalysis& analysis, const FlutterCurve& curve) {
+  if (analysis.mistuned) {
+    return "rotor mode " + std::to_string(curve.mode) + " (mostly IBPA " +
+           degrees_text(curve.ibpa) + " deg)";
+  }
+  return "IBPA " + degrees_text(curve.ibpa) + " deg, mode " + std::to_string(curve.mode);
+}
+
 // Per curve, the velocities where its reduced frequency exceeds the fit's k_max, as one warning.
 void warn_outside_fit(const FlutterAnalysis& analysis, double k_max,
                       std::vector<std::string>& warnings) {
@@ -176,7 +230,7 @@ void warn_outside_fit(const FlutterAnalysis& analysis, double k_max,
     }
     if (outside == 0) continue;
     std::ostringstream text;
-    text << "IBPA " << degrees_text(curve.ibpa) << " deg, mode " << curve.mode
+    text << curve_name(analysis, curve)
          << ": the reduced frequency exceeds the fit's k_max = " << k_max << " at " << outside
          << " of " << analysis.velocities.size() << " velocities (" << low << " to " << high
          << " m/s); the fitted model extrapolates there";
@@ -184,27 +238,34 @@ void warn_outside_fit(const FlutterAnalysis& analysis, double k_max,
   }
 }
 
-// The tracked curves of every wave over the sweep, and per wave the solutions.
+// The tracked curves of every wave group over the sweep, and per group the solutions.
 struct Sweep {
-  std::vector<std::vector<WaveSolution>> solutions;  // [l][i]
+  std::vector<WaveGroup> groups;
+  std::vector<std::vector<WaveSolution>> solutions;  // [group][i]
+  std::vector<int> group_of_curve;                   // [curve]
   std::vector<std::vector<int>> mode_index;          // [curve][i], -1 where absent
 };
 
-Sweep sweep(WaveSolver& solver, int blades, FlutterAnalysis& analysis, double chord) {
+Sweep sweep(WaveSolver& solver, std::vector<WaveGroup> groups, int blades,
+            FlutterAnalysis& analysis, double chord) {
   Sweep result;
+  result.groups = std::move(groups);
   const std::vector<double>& u = analysis.velocities;
-  for (int l = 0; l < blades; ++l) {
+  for (std::size_t g = 0; g < result.groups.size(); ++g) {
+    const WaveGroup& group = result.groups[g];
     std::vector<WaveSolution> solutions;
-    for (double velocity : u) solutions.push_back(solver.solve(l, velocity));
+    for (double velocity : u) solutions.push_back(solver.solve(group, velocity));
     const int first_curve = static_cast<int>(analysis.curves.size());
     std::vector<Motion> last;
     for (std::size_t m = 0; m < solutions.front().modes.size(); ++m) {
+      const Motion& motion = solutions.front().modes[m].motion;
       FlutterCurve curve;
-      curve.ibpa_index = l;
-      curve.ibpa = 2.0 * kPi * l / blades;
+      curve.ibpa_index = dominant_wave(group, motion);
+      curve.ibpa = 2.0 * kPi * curve.ibpa_index / blades;
       curve.mode = static_cast<int>(m);
-      curve.bending_share = bending_share(solutions.front().modes[m].motion);
+      curve.bending_share = bending_share(motion);
       analysis.curves.push_back(curve);
+      result.group_of_curve.push_back(static_cast<int>(g));
       result.mode_index.emplace_back();
       last.push_back(solutions.front().modes[m].motion);
     }
@@ -235,10 +296,10 @@ Sweep sweep(WaveSolver& solver, int blades, FlutterAnalysis& analysis, double ch
 FlutterPoint refine_flutter(WaveSolver& solver, const FlutterAnalysis& analysis, const Sweep& sweep,
                             int c, std::size_t i, const FlutterOptions& options) {
   const FlutterCurve& curve = analysis.curves[c];
-  const int l = curve.ibpa_index;
-  const Motion reference = sweep.solutions[l][i].modes[sweep.mode_index[c][i]].motion;
+  const int g = sweep.group_of_curve[c];
+  const Motion reference = sweep.solutions[g][i].modes[sweep.mode_index[c][i]].motion;
   const auto mode_at = [&](double velocity) {
-    const WaveSolution solution = solver.solve(l, velocity);
+    const WaveSolution solution = solver.solve(sweep.groups[g], velocity);
     const int m = most_like(solution.modes, reference);
     // A mode that turns static inside the bracket has no damping ratio: treat it as unstable.
     return m < 0 ? WaveMode{AeroelasticMode{Complex(1.0, 0.0), 0.0, -1.0, {}, 0.0}, reference}
@@ -258,8 +319,8 @@ FlutterPoint refine_flutter(WaveSolver& solver, const FlutterAnalysis& analysis,
   point.damping_ratio = critical.mode.damping_ratio;
   point.reduced_frequency = reduced_frequency(critical.mode, root.root, options.chord);
   point.curve = c;
-  point.ibpa_index = l;
-  point.ibpa = curve.ibpa;
+  point.ibpa_index = dominant_wave(sweep.groups[g], critical.motion);
+  point.ibpa = 2.0 * kPi * point.ibpa_index / static_cast<double>(analysis.blades);
   point.bending_share = bending_share(critical.motion);
   point.within_fit_range = options.fit_k_max <= 0.0 || point.reduced_frequency <= options.fit_k_max;
   point.bracket_low = root.low;
@@ -273,8 +334,7 @@ std::optional<FlutterPoint> find_flutter(WaveSolver& solver, FlutterAnalysis& an
   const std::size_t n = analysis.velocities.size();
   for (const FlutterCurve& curve : analysis.curves) {
     if (curve.damping_ratio.front() && *curve.damping_ratio.front() <= 0.0) {
-      analysis.warnings.push_back("IBPA " + degrees_text(curve.ibpa) + " deg, mode " +
-                                  std::to_string(curve.mode) +
+      analysis.warnings.push_back(curve_name(analysis, curve) +
                                   ": unstable already at the first velocity; the flutter "
                                   "velocity is below the range");
       return std::nullopt;
@@ -294,18 +354,22 @@ std::optional<FlutterPoint> find_flutter(WaveSolver& solver, FlutterAnalysis& an
   return std::nullopt;
 }
 
-// The first velocity where a real wave's real eigenvalue passes through zero to Re > 0.
+// The first velocity where a real system's real eigenvalue passes through zero to Re > 0.
 std::optional<DivergencePoint> find_divergence(WaveSolver& solver, FlutterAnalysis& analysis,
                                                const Sweep& sweep, int blades,
                                                const FlutterOptions& options) {
   const std::size_t n = analysis.velocities.size();
   std::optional<DivergencePoint> first;
-  for (int l = 0; l < blades; ++l) {
-    if (l != 0 && 2 * l != blades) continue;  // only beta = 0 and pi have real systems
-    const std::vector<WaveSolution>& solutions = sweep.solutions[l];
+  for (std::size_t g = 0; g < sweep.groups.size(); ++g) {
+    const WaveGroup& group = sweep.groups[g];
+    if (!group.real) continue;
+    const int l = group.waves.size() == 1 ? group.waves.front() : 0;
+    const std::string where = group.waves.size() == 1
+                                  ? "IBPA " + degrees_text(2.0 * kPi * l / blades) + " deg"
+                                  : std::string("the mistuned rotor");
+    const std::vector<WaveSolution>& solutions = sweep.solutions[g];
     if (solutions.front().static_unstable) {
-      analysis.warnings.push_back("IBPA " + degrees_text(2.0 * kPi * l / blades) +
-                                  " deg: a static mode diverges already at the first velocity");
+      analysis.warnings.push_back(where + ": a static mode diverges already at the first velocity");
       continue;
     }
     for (std::size_t i = 0; i + 1 < n; ++i) {
@@ -317,7 +381,9 @@ std::optional<DivergencePoint> find_divergence(WaveSolver& solver, FlutterAnalys
       const int before = solver.solves();
       const double sign_low = solutions[i].determinant_sign;
       const detail::BracketedRoot root = detail::find_bracketed_root(
-          [&](double velocity) { return solver.solve(l, velocity).determinant_sign * sign_low; },
+          [&](double velocity) {
+            return solver.solve(group, velocity).determinant_sign * sign_low;
+          },
           low, 1.0, high, -1.0, 0.0, options.velocity_tolerance * high,
           options.max_refinement_iterations);
       DivergencePoint point{
@@ -330,17 +396,17 @@ std::optional<DivergencePoint> find_divergence(WaveSolver& solver, FlutterAnalys
   return first;
 }
 
-}  // namespace
-
-FlutterAnalysis flutter_analysis(const BladeProperties& blade, const RotorAeroModel& model,
-                                 const FlutterOptions& options,
-                                 const std::optional<FlutterCheckInput>& check) {
+// The sweep, its flutter and divergence points and their warnings, for tuned or mistuned blades.
+FlutterAnalysis analyse(WaveSolver& solver, const RotorAeroModel& model,
+                        const FlutterOptions& options, bool mistuned) {
   validate_sweep(options.velocities);
   validate(model);
-  WaveSolver solver(blade, model, options);
   FlutterAnalysis analysis;
   analysis.velocities = options.velocities;
-  const Sweep tracked = sweep(solver, model.blades(), analysis, options.chord);
+  analysis.blades = model.blades();
+  analysis.mistuned = mistuned;
+  const Sweep tracked =
+      sweep(solver, wave_groups(model.blades(), mistuned), model.blades(), analysis, options.chord);
   warn_outside_fit(analysis, options.fit_k_max, analysis.warnings);
   analysis.flutter = find_flutter(solver, analysis, tracked, options);
   analysis.divergence = find_divergence(solver, analysis, tracked, model.blades(), options);
@@ -351,6 +417,17 @@ FlutterAnalysis flutter_analysis(const BladeProperties& blade, const RotorAeroMo
          << ": the flutter velocity rests on extrapolated aerodynamics; refit with a larger k_max";
     analysis.warnings.push_back(text.str());
   }
+  return analysis;
+}
+
+}  // namespace
+
+FlutterAnalysis flutter_analysis(const BladeProperties& blade, const RotorAeroModel& model,
+                                 const FlutterOptions& options,
+                                 const std::optional<FlutterCheckInput>& check) {
+  const std::vector<BladeProperties> blades(std::max(model.blades(), 1), blade);
+  WaveSolver solver(blades, model, options);
+  FlutterAnalysis analysis = analyse(solver, model, options, false);
   if (analysis.flutter && check) {
     FlutterPoint& point = *analysis.flutter;
     const FlutterDeterminantCheck result =
@@ -364,6 +441,18 @@ FlutterAnalysis flutter_analysis(const BladeProperties& blade, const RotorAeroMo
           "the fit-free determinant check did not converge at the flutter point: no check");
     }
   }
+  analysis.eigen_solves = solver.solves();
+  return analysis;
+}
+
+FlutterAnalysis mistuned_flutter_analysis(const std::vector<BladeProperties>& blades,
+                                          const RotorAeroModel& model,
+                                          const FlutterOptions& options) {
+  if (static_cast<int>(blades.size()) != model.blades()) {
+    throw InputError("blades", "one blade per phase angle of the aerodynamic model is needed");
+  }
+  WaveSolver solver(blades, model, options);
+  FlutterAnalysis analysis = analyse(solver, model, options, true);
   analysis.eigen_solves = solver.solves();
   return analysis;
 }

@@ -23,7 +23,9 @@ double positive_number(const ObjectReader& object, const char* key) {
 void check_sweep_envelope(const FlutterRequest& request) {
   for (double velocity : {request.velocities.front(), request.velocities.back()}) {
     try {
-      validate_nondimensional(request.structure, {request.density, velocity, request.chord});
+      for (const BladeProperties& blade : request.blades) {
+        validate_nondimensional(blade, {request.density, velocity, request.chord});
+      }
     } catch (const InputError& error) {
       const bool velocity_to_blame =
           error.field() == "flow/velocity" || error.field().rfind("structure/", 0) == 0;
@@ -84,10 +86,11 @@ nlohmann::json flutter_json(const FlutterAnalysis& analysis) {
           {"determinant_check", determinant_check_json(point.determinant_check)}};
 }
 
-nlohmann::json divergence_json(const std::optional<DivergencePoint>& point) {
+nlohmann::json divergence_json(const FlutterAnalysis& analysis) {
+  const std::optional<DivergencePoint>& point = analysis.divergence;
   if (!point) return nullptr;
   return {{"velocity", point->velocity},
-          {"ibpa_deg", degrees(point->ibpa)},
+          {"ibpa_deg", analysis.mistuned ? nlohmann::json() : nlohmann::json(degrees(point->ibpa))},
           {"bracket", {point->bracket_low, point->bracket_high}},
           {"iterations", point->iterations}};
 }
@@ -95,16 +98,24 @@ nlohmann::json divergence_json(const std::optional<DivergencePoint>& point) {
 }  // namespace
 
 FlutterRequest read_flutter_request(const nlohmann::json& body, const Limits& limits) {
-  const ObjectReader request(
-      body, "",
-      {"cascade", "blades", "fit", "fit_id", "flow", "structure", "aero", "options", "velocity"});
+  const ObjectReader request(body, "",
+                             {"cascade", "blades", "fit", "fit_id", "flow", "structure",
+                              "mistuning", "aero", "options", "velocity"});
+  const int blades = request.integer("blades", 1, limits.max_blades);
   FlutterRequest parsed;
   require_all({[&] {
                  const ObjectReader flow = request.object("flow", {"density", "chord"});
                  parsed.density = positive_number(flow, "density");
                  parsed.chord = positive_number(flow, "chord");
                },
-               [&] { parsed.structure = read_blade_properties(request, 1).front(); },
+               [&] {
+                 parsed.structure = read_structure(request);
+                 parsed.blades = read_blade_properties(request, blades);
+                 require(!is_mistuned(parsed.blades) || blades <= kMaxMistunedFlutterBlades,
+                         "/blades",
+                         "the mistuned rotor's flutter sweep is limited to " +
+                             std::to_string(kMaxMistunedFlutterBlades) + " blades");
+               },
                [&] { parsed.coupling = read_aero_coupling(request); },
                [&] {
                  parsed.velocities =
@@ -125,14 +136,16 @@ nlohmann::json flutter_response(const FlutterRequest& request, const RotorReques
   FlutterCheckInput check{rotor.cascade.geometry, {}};
   if (request.rotor.fit) check.options = request.rotor.fit->settings.coefficients;
   const FlutterAnalysis analysis =
-      flutter_analysis(request.structure, rotor.aerodynamics, options, check);
+      is_mistuned(request.blades)
+          ? mistuned_flutter_analysis(request.blades, rotor.aerodynamics, options)
+          : flutter_analysis(request.structure, rotor.aerodynamics, options, check);
   nlohmann::json curves = nlohmann::json::array();
   for (const FlutterCurve& curve : analysis.curves) curves.push_back(curve_json(curve));
-  return {
-      {"velocity", analysis.velocities},     {"curves", std::move(curves)},
-      {"flutter", flutter_json(analysis)},   {"divergence", divergence_json(analysis.divergence)},
-      {"fit_k_max", rotor.fit_k_max},        {"eigen_solves", analysis.eigen_solves},
-      {"sweep_warnings", analysis.warnings}, {"warnings", rotor.warnings}};
+  return {{"velocity", analysis.velocities},     {"curves", std::move(curves)},
+          {"flutter", flutter_json(analysis)},   {"divergence", divergence_json(analysis)},
+          {"fit_k_max", rotor.fit_k_max},        {"eigen_solves", analysis.eigen_solves},
+          {"sweep_warnings", analysis.warnings}, {"warnings", rotor.warnings},
+          {"mistuned", analysis.mistuned}};
 }
 
 nlohmann::json flutter_document(const nlohmann::json& body, const Limits& limits, Store* store) {

@@ -18,12 +18,16 @@ inline constexpr int kMaxFlutterVelocities = 1000;
 
 struct FlutterRequest {
   RotorSource rotor;
-  double density = 0.0;            // flow.density [kg/m^3]
-  double chord = 0.0;              // flow.chord [m]
-  BladeProperties structure;       // every blade's (a tuned rotor)
-  bool coupling = true;            // aero.coupling
-  std::vector<double> velocities;  // the sweep [m/s], ascending
+  double density = 0.0;                 // flow.density [kg/m^3]
+  double chord = 0.0;                   // flow.chord [m]
+  BladeProperties structure;            // "structure": the tuned rotor's blade
+  std::vector<BladeProperties> blades;  // per blade, mistuning applied
+  bool coupling = true;                 // aero.coupling
+  std::vector<double> velocities;       // the sweep [m/s], ascending
 };
+
+// The most blades of a mistuned sweep: every velocity solves the whole rotor densely.
+inline constexpr int kMaxMistunedFlutterBlades = 32;
 
 // Reads and checks the request, listing every violation; reads no store, computes nothing.
 // "velocity" is {"from", "to", "points"} (evenly spaced, both ends included) or an ascending list.

@@ -153,11 +153,13 @@ JobRequest read_job_request(const nlohmann::json& body, const Limits& limits, St
   return job;
 }
 
-std::optional<nlohmann::json> march_document(const JobRequest& job,
-                                             const ProgressCallback& progress) {
+std::optional<nlohmann::json> march_document(const JobRequest& job, const JobProgress& progress) {
+  ProgressCallback marching;
+  if (progress) marching = [&progress](double done) { return progress(JobPhase::kMarching, done); };
   const MarchResult result = march(job.structure, job.flow, job.rotor.aerodynamics, job.initial,
-                                   job.settings, job.forcing, progress);
+                                   job.settings, job.forcing, marching);
   if (result.summary.cancelled) return std::nullopt;
+  if (progress && !progress(JobPhase::kChecking, 1.0)) return std::nullopt;
   const MarchHistories& histories = result.histories;
   nlohmann::json blades = nlohmann::json::array();
   for (int n = 0; n < static_cast<int>(histories.h.cols()); ++n) {
@@ -203,7 +205,8 @@ void check_job_request(const nlohmann::json& body, const Limits& limits, const S
 }
 
 std::optional<nlohmann::json> job_result_document(const nlohmann::json& body, const Limits& limits,
-                                                  Store* store, const ProgressCallback& progress) {
+                                                  Store* store, const JobProgress& progress) {
+  if (progress && !progress(JobPhase::kFitting, 0.0)) return std::nullopt;
   return answering_input_errors(
       [&] { return march_document(read_job_request(body, limits, store), progress); });
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "indicial/march.h"
+#include "job_phase.h"
 #include "rotor_request.h"
 
 namespace indicial::service {
@@ -29,9 +30,9 @@ JobRequest read_job_request(const nlohmann::json& body, const Limits& limits, St
 // The checks of read_job_request that need no fit: sizes, limits, output volume.
 void check_job_limits(const nlohmann::json& body, const Limits& limits);
 
-// Marches the job; nullopt when `progress` cancelled it.
-std::optional<nlohmann::json> march_document(const JobRequest& job,
-                                             const ProgressCallback& progress);
+// Marches the job, telling `progress` (may be empty) its phases; nullopt when `progress`
+// cancelled it.
+std::optional<nlohmann::json> march_document(const JobRequest& job, const JobProgress& progress);
 
 // POST /v1/jobs, before queueing: every check of the job request that needs no fit computed
 // (sizes, limits, output volume, the stored fit of fit_id). Throws RequestError.
@@ -40,6 +41,6 @@ void check_job_request(const nlohmann::json& body, const Limits& limits, const S
 // A job's march and `indicial march`: the result document (GET /v1/jobs/{id}/result) of a job
 // request, nullopt when `progress` returned false (cancelled).
 std::optional<nlohmann::json> job_result_document(const nlohmann::json& body, const Limits& limits,
-                                                  Store* store, const ProgressCallback& progress);
+                                                  Store* store, const JobProgress& progress);
 
 }  // namespace indicial::service

@@ -203,17 +203,26 @@ std::string job_case_title(const nlohmann::json& request, const nlohmann::json& 
   return text.empty() ? "Blade response" : "Blade response: " + text;
 }
 
-std::string job_plot_svg(const nlohmann::json& result, const nlohmann::json& request) {
+std::string job_plot_svg(const nlohmann::json& result, const nlohmann::json& request,
+                         JobPlotOptions options) {
   SvgPlot plot(job_case_title(request, result), 900, 300);
   const std::vector<double> t = scaled(result.at("t"), 1.0);
   BladeHistories bending{"Bending", "bending", "h", "mm", {}};
   BladeHistories torsion{"Torsion", "torsion", "alpha", "deg", {}};
+  BladeHistories lift{"Lift", "lift", "L", "N/m", {}};
+  BladeHistories moment{"Moment", "moment", "M", "N m/m", {}};
   for (const auto& blade : result.at("blades")) {
     bending.blades.push_back(scaled(blade.at("h"), 1000.0));
     torsion.blades.push_back(scaled(blade.at("alpha_deg"), 1.0));
+    if (options.forces) {
+      lift.blades.push_back(scaled(blade.at("lift"), 1.0));
+      moment.blades.push_back(scaled(blade.at("moment"), 1.0));
+    }
   }
+  std::vector<const BladeHistories*> drawn = {&bending, &torsion};
+  if (options.forces) drawn.insert(drawn.end(), {&lift, &moment});
   const bool each = static_cast<int>(bending.blades.size()) <= kMostBladesDrawnEach;
-  for (const BladeHistories* dof : {&bending, &torsion}) {
+  for (const BladeHistories* dof : drawn) {
     if (each) {
       draw_each_blade(plot, t, *dof);
     } else {

@@ -17,10 +17,16 @@ std::string rotor_case_words(const nlohmann::json& request);
 // IBPA of a single traveling wave, as far as `request` (and `result`) say them.
 std::string job_case_title(const nlohmann::json& request, const nlohmann::json& result);
 
-// h and alpha against time from a job result document, titled by the case of its request: per
-// blade up to kMostBladesDrawnEach blades, else the envelope over the blades and, per blade,
-// the largest and RMS amplitude.
-std::string job_plot_svg(const nlohmann::json& result, const nlohmann::json& request);
+// What a job's picture shows besides h and alpha.
+struct JobPlotOptions {
+  bool forces = false;  // lift and moment against time too
+};
+
+// h and alpha (and lift and moment) against time from a job result document, titled by the case
+// of its request: per blade up to kMostBladesDrawnEach blades, else the envelope over the blades
+// and, per blade, the largest and RMS amplitude.
+std::string job_plot_svg(const nlohmann::json& result, const nlohmann::json& request,
+                         JobPlotOptions options = {});
 
 // From a fit document: the fit error of every coefficient against IBPA, the residual of each
 // coefficient against k, and every coefficient against k with its fitted curve, at every IBPA

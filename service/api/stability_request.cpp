@@ -30,6 +30,7 @@ StabilityRequest read_stability_request(const nlohmann::json& body, const Limits
   StabilityRequest parsed;
   require_all({[&] { parsed.flow = read_flow(request); },
                [&] {
+                 parsed.nominal = read_structure(request);
                  parsed.structure = read_blade_properties(request, blades);
                  require(!is_mistuned(parsed.structure) || blades <= 128, "/blades",
                          "the mistuned rotor's eigen-analysis is limited to 128 blades");
@@ -43,8 +44,8 @@ StabilityRequest read_stability_request(const nlohmann::json& body, const Limits
 nlohmann::json stability_response(const StabilityRequest& request, const RotorRequest& rotor) {
   bool stable = true;
   nlohmann::json tuned = nlohmann::json::array();
-  for (const IbpaModes& wave : tuned_rotor_modes(request.structure.front(), request.flow,
-                                                 rotor.aerodynamics, request.coupling)) {
+  for (const IbpaModes& wave :
+       tuned_rotor_modes(request.nominal, request.flow, rotor.aerodynamics, request.coupling)) {
     tuned.push_back({{"ibpa_deg", degrees(wave.ibpa)}, {"modes", modes_json(wave.modes, stable)}});
   }
   nlohmann::json full = nullptr;

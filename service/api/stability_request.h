@@ -15,6 +15,7 @@ class Store;
 struct StabilityRequest {
   RotorSource rotor;
   FlowConditions flow;
+  BladeProperties nominal;                 // "structure": the tuned rotor's blade
   std::vector<BladeProperties> structure;  // per blade, mistuning applied
   bool coupling = true;                    // aero.coupling: lift and moment couple h and alpha
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <ostream>
 #include <stdexcept>
 #include <string_view>
@@ -24,6 +25,7 @@
 #include "plots.h"
 #include "problem.h"
 #include "result_tables.h"
+#include "stability_report.h"
 #include "stability_request.h"
 #include "utc_time.h"
 
@@ -102,6 +104,19 @@ PageRequest page_request(const HttpRequest& request) {
   return page;
 }
 
+// ?forces=true|false of GET /v1/jobs/{id}/plot.svg (default false).
+JobPlotOptions job_plot_options(const HttpRequest& request) {
+  JobPlotOptions options;
+  if (const std::optional<std::string> forces = request.query("forces")) {
+    if (*forces != "true" && *forces != "false") {
+      throw RequestError(422, "Invalid query",
+                         {{"", "query parameter forces must be true or false"}});
+    }
+    options.forces = *forces == "true";
+  }
+  return options;
+}
+
 template <class Item, class ToJson>
 HttpResponse page_response(const Page<Item>& page, const ToJson& to_json) {
   Json items = Json::array();
@@ -131,12 +146,21 @@ Json optional_text(const std::optional<std::string>& text) {
   return text ? Json(*text) : Json(nullptr);
 }
 
+// Seconds until a running march is expected to end, never negative; null when not estimated.
+Json eta_seconds(const Job& job) {
+  if (!job.expected_finish) return nullptr;
+  const double now = unix_seconds(std::chrono::system_clock::now());
+  return std::max(0.0, std::round((*job.expected_finish - now) * 10.0) / 10.0);
+}
+
 // The job resource (GET /v1/jobs/{id}).
 Json job_document(const Job& job) {
   const std::string self = "/v1/jobs/" + job.id;
   return {{"id", job.id},
           {"status", to_string(job.status)},
           {"progress", job.progress},
+          {"phase", job.phase ? Json(to_string(*job.phase)) : Json(nullptr)},
+          {"eta_seconds", eta_seconds(job)},
           {"created", job.created},
           {"started", optional_text(job.started)},
           {"finished", optional_text(job.finished)},
@@ -177,9 +201,7 @@ const std::vector<std::string> kResultMediaTypes = {"application/json", "text/cs
                                                     "application/x-npz"};
 
 // The representations of POST /v1/stability and of POST /v1/flutter, the default first.
-const std::vector<std::string> kPictureMediaTypes = {"application/json", "image/svg+xml"};
-const std::vector<std::string> kFlutterMediaTypes = {"application/json", "image/svg+xml",
-                                                     "text/html"};
+const std::vector<std::string> kModeMediaTypes = {"application/json", "image/svg+xml", "text/html"};
 
 // 406 naming the media types the resource offers.
 HttpResponse not_acceptable(const std::vector<std::string>& offered) {
@@ -394,13 +416,17 @@ void Application::add_routes() {
       });
   add_computation_route("/v1/fits", [this](const Json& request) { return create_fit(request); });
   add_document_route("/v1/jobs", [this](const Json& request) { return submit_job(request); });
-  // JSON, or the picture (or, for the sweep, the page) of the same document.
+  // JSON, or the picture, or the page of the same document.
   const auto stability = [this, &limits](const Json& request, const std::string& type) {
     const Json document = stability_document(request, limits, store_.get());
     if (type == "image/svg+xml") return svg_response(stability_plot_svg(document, request));
+    if (type == "text/html") {
+      return html_response(
+          stability_report_html(document, request, stability_plot_svg(document, request)));
+    }
     return json_response(200, document);
   };
-  add_negotiated_computation_route("/v1/stability", kPictureMediaTypes, stability);
+  add_negotiated_computation_route("/v1/stability", kModeMediaTypes, stability);
   const auto flutter = [this, &limits](const Json& request, const std::string& type) {
     const Json document = flutter_document(request, limits, store_.get());
     if (type == "image/svg+xml") return svg_response(flutter_plot_svg(document, request));
@@ -410,7 +436,7 @@ void Application::add_routes() {
     }
     return json_response(200, document);
   };
-  add_negotiated_computation_route("/v1/flutter", kFlutterMediaTypes, flutter);
+  add_negotiated_computation_route("/v1/flutter", kModeMediaTypes, flutter);
   add_computation_route("/v1/forced-response", [this, &limits](const Json& request) {
     return json_response(200, forced_response_document(request, limits, store_.get()));
   });
@@ -577,11 +603,20 @@ HttpResponse Application::get_job_result(const HttpRequest& request) const {
 }
 
 HttpResponse Application::get_job_plot(const HttpRequest& request) const {
+  const JobPlotOptions options = job_plot_options(request);
   const FinishedResult finished = finished_result(request.path_param("id"));
   if (!finished.result) return finished.problem;
   const std::string job_id = request.path_param("id");
-  return conditional(request, strong_etag("plot.svg " + finished.result->etag),
-                     [&] { return svg_response(cached_job_plot(job_id, *finished.result)); });
+  if (!options.forces) {
+    return conditional(request, strong_etag("plot.svg " + finished.result->etag),
+                       [&] { return svg_response(cached_job_plot(job_id, *finished.result)); });
+  }
+  // The picture with forces is drawn for each request; only the default one is kept.
+  return conditional(request, strong_etag("plot.svg?forces=true " + finished.result->etag), [&] {
+    const std::optional<Job> job = store_->get_job(job_id);
+    return svg_response(job_plot_svg(Json::parse(finished.result->body),
+                                     job ? Json::parse(job->request) : Json(), options));
+  });
 }
 
 std::string Application::cached_job_plot(const std::string& job_id, const JobResult& result) const {

@@ -21,4 +21,8 @@ std::string rfc3339_utc(std::chrono::system_clock::time_point time) {
 
 std::string utc_now() { return rfc3339_utc(std::chrono::system_clock::now()); }
 
+double unix_seconds(std::chrono::system_clock::time_point time) {
+  return std::chrono::duration<double>(time.time_since_epoch()).count();
+}
+
 }  // namespace indicial::service

@@ -12,4 +12,7 @@ std::string rfc3339_utc(std::chrono::system_clock::time_point time);
 // rfc3339_utc of the current time.
 std::string utc_now();
 
+// Seconds since the Unix epoch, as the store keeps times it computes with.
+double unix_seconds(std::chrono::system_clock::time_point time);
+
 }  // namespace indicial::service

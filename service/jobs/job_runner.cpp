@@ -132,9 +132,10 @@ std::optional<JobRunner::Outcome> JobRunner::march(const Job& job) {
   }
   std::optional<Outcome> outcome;
   try {
+    const JobProgress progress = progress_reporter(job.id, *claim);
     const std::optional<nlohmann::json> result =
-        march_(nlohmann::json::parse(job.request), progress_reporter(job.id, *claim));
-    if (result) {
+        march_(nlohmann::json::parse(job.request), progress);
+    if (result && progress(JobPhase::kStoring, 1.0)) {
       outcome = Outcome{job.id, true, json_text(*result)};
     }
   } catch (const std::exception& error) {
@@ -181,18 +182,35 @@ bool JobRunner::store_waiting_outcomes() {
 
 JobProgress JobRunner::progress_reporter(const std::string& id, const Claim& claim) {
   using Clock = std::chrono::steady_clock;
+  struct Reported {
+    std::optional<JobPhase> phase;
+    Clock::time_point written;
+    Clock::time_point march_start;
+  };
   // The first report is written at once, which also notices a cancellation that came between
   // the claim and the start of the march.
-  auto last_write = std::make_shared<std::optional<Clock::time_point>>();
-  return [this, id, &claim, last_write](double progress) {
+  auto reported = std::make_shared<Reported>();
+  return [this, id, &claim, reported](JobPhase phase, double progress) {
     if (claim.cancelled) return false;
     const Clock::time_point now = Clock::now();
-    if (std::isnan(progress) || (*last_write && now - **last_write < options_.progress_interval)) {
+    const bool new_phase = reported->phase != phase;
+    if (std::isnan(progress) ||
+        (!new_phase && now - reported->written < options_.progress_interval)) {
       return true;
     }
-    *last_write = now;
+    if (new_phase && phase == JobPhase::kMarching) reported->march_start = now;
+    reported->phase = phase;
+    reported->written = now;
+    progress = std::clamp(progress, 0.0, 1.0);
+    std::optional<double> expected_finish;
+    if (phase == JobPhase::kMarching && progress > 0.0) {
+      // The rest of the march at the rate of its part done so far.
+      const std::chrono::duration<double> elapsed = now - reported->march_start;
+      expected_finish = unix_seconds(std::chrono::system_clock::now()) +
+                        elapsed.count() * (1.0 - progress) / progress;
+    }
     try {
-      return store_.update_progress(id, std::clamp(progress, 0.0, 1.0));
+      return store_.update_progress(id, phase, progress, expected_finish);
     } catch (const std::exception& error) {
       report("error", "cannot record the progress of job " + id + ": " + error.what());
       return true;

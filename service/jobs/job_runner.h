@@ -52,9 +52,6 @@ struct JobRunnerOptions {
   bool is_valid(std::string* error) const;
 };
 
-// Told the fraction of a march done (0..1); returns false to stop it.
-using JobProgress = std::function<bool(double progress)>;
-
 // Marches one job request; returns nullopt when `progress` returned false (cancelled).
 using JobFunction = std::function<std::optional<nlohmann::json>(const nlohmann::json& request,
                                                                 const JobProgress& progress)>;
@@ -102,8 +99,10 @@ class JobRunner {
   bool store_outcome(const Outcome& outcome);
   // Writes the kept outcomes; true when none is left waiting.
   bool store_waiting_outcomes();
-  // The progress callback of one march: writes at most every progress_interval, and says
-  // to stop once the job is cancelled here or is no longer running in the store.
+  // The progress callback of one march: writes each new phase at once and the progress within
+  // a phase at most every progress_interval, with the expected end of the march estimated from
+  // its rate so far; says to stop once the job is cancelled here or is no longer running in
+  // the store.
   JobProgress progress_reporter(const std::string& id, const Claim& claim);
   // One JSON line on the log, like the access log's.
   void report(const std::string& level, const std::string& message);

@@ -72,14 +72,9 @@ std::string fit_report_html(const Json& fit, const std::string& plot_svg) {
                      html_link(self + "/plot.svg", "plot.svg") + "</nav>\n<h1>Fit " +
                      escape_xml(id) + "</h1>\n</header>\n";
   body += quality_section(fit);
-  body += "<section>\n<h2>Coefficients and fits</h2>\n<figure>\n" + plot_svg +
-          "</figure>\n</section>\n";
+  body += html_figure_section("Coefficients and fits", plot_svg);
   body += settings_section(fit);
-  if (fit.contains("warnings") && !fit["warnings"].empty()) {
-    body += "<section>\n<h2>Warnings</h2>\n<ul>\n";
-    for (const Json& warning : fit["warnings"]) body += html_warning(warning);
-    body += "</ul>\n</section>\n";
-  }
+  body += html_warnings_section(fit.value("warnings", Json::array()));
   return html_document("Fit " + id, body);
 }
 

@@ -49,13 +49,6 @@ std::string verdict_section(const Json& response) {
   return html + "</p>\n</section>\n";
 }
 
-// A complex number {"re", "im"} as "re + im j", four significant digits.
-std::string complex_text(const Json& value) {
-  const double im = value.value("im", 0.0);
-  return short_number(value.value("re", 0.0)) + (im < 0 ? " − " : " + ") +
-         short_number(std::abs(im)) + " j";
-}
-
 // A bracket [low, high] to nine significant digits: its width is what it says.
 std::string bracket_text(const Json& value) {
   std::string text;
@@ -72,7 +65,7 @@ void add_rows(const Json& object, const std::string& prefix,
               std::vector<std::vector<std::string>>& rows) {
   for (const auto& [name, value] : object.items()) {
     if (name == "eigenvalue" && value.is_object()) {
-      rows.push_back({escape_xml(prefix + name + " [1/s]"), complex_text(value)});
+      rows.push_back({escape_xml(prefix + name + " [1/s]"), html_complex(value)});
     } else if (value.is_object()) {
       add_rows(value, prefix + name + ".", rows);
     } else if (name == "bracket" && value.is_array()) {
@@ -124,14 +117,14 @@ std::string curves_section(const Json& response) {
          "</section>\n";
 }
 
-std::string warnings_section(const Json& response) {
-  std::string items;
+// The sweep's own warnings, then the fitted model's.
+Json all_warnings(const Json& response) {
+  Json warnings = Json::array();
   for (const char* key : {"sweep_warnings", "warnings"}) {
     if (!response.contains(key)) continue;
-    for (const Json& warning : response[key]) items += html_warning(warning);
+    for (const Json& warning : response[key]) warnings.push_back(warning);
   }
-  return items.empty() ? ""
-                       : "<section>\n<h2>Warnings</h2>\n<ul>\n" + items + "</ul>\n</section>\n";
+  return warnings;
 }
 
 }  // namespace
@@ -146,14 +139,11 @@ std::string flutter_report_html(const Json& response, const Json& request,
                                               : words + ", " + velocity_range(response)) +
                      "</p>\n</header>\n";
   body += verdict_section(response);
-  body +=
-      "<section>\n<h2>V-g and V-f diagrams</h2>\n<figure>\n" + plot_svg + "</figure>\n</section>\n";
+  body += html_figure_section("V-g and V-f diagrams", plot_svg);
   body += points_section(response);
   body += curves_section(response);
-  body += warnings_section(response);
-  body += "<section>\n<h2>Request</h2>\n<pre>" +
-          escape_xml(request.dump(2, ' ', false, Json::error_handler_t::replace)) +
-          "</pre>\n</section>\n";
+  body += html_warnings_section(all_warnings(response));
+  body += html_request_section(request);
   return html_document("Flutter sweep", body);
 }
 

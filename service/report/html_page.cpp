@@ -1,5 +1,6 @@
 #include "html_page.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <utility>
@@ -104,6 +105,35 @@ std::string html_cell(const nlohmann::json& value) {
 std::string html_warning(const nlohmann::json& warning) {
   const bool has_message = warning.is_object() && warning.contains("message");
   return "<li>" + html_cell(has_message ? warning["message"] : warning) + "</li>\n";
+}
+
+std::string html_complex(const nlohmann::json& value) {
+  const double im = value.value("im", 0.0);
+  return short_number(value.value("re", 0.0)) + (im < 0 ? " − " : " + ") +
+         short_number(std::abs(im)) + " j";
+}
+
+std::string html_section(std::string_view heading, std::string_view content) {
+  return "<section>\n<h2>" + escape_xml(heading) + "</h2>\n" + std::string(content) +
+         "</section>\n";
+}
+
+std::string html_figure_section(std::string_view heading, std::string_view svg) {
+  return html_section(heading, "<figure>\n" + std::string(svg) + "</figure>\n");
+}
+
+std::string html_warnings_section(const nlohmann::json& warnings) {
+  if (!warnings.is_array() || warnings.empty()) return "";
+  std::string items;
+  for (const nlohmann::json& warning : warnings) items += html_warning(warning);
+  return html_section("Warnings", "<ul>\n" + items + "</ul>\n");
+}
+
+std::string html_request_section(const nlohmann::json& request) {
+  return html_section(
+      "Request",
+      "<pre>" + escape_xml(request.dump(2, ' ', false, nlohmann::json::error_handler_t::replace)) +
+          "</pre>\n");
 }
 
 std::string html_table(const std::vector<std::string>& header,

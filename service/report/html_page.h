@@ -42,4 +42,19 @@ std::string html_table(const std::vector<std::string>& header,
 // A number as "%.4g" writes it (four significant digits).
 std::string short_number(double value);
 
+// A complex number {"re", "im"} as "re + im j", four significant digits each.
+std::string html_complex(const nlohmann::json& value);
+
+// <section> with an <h2> `heading` (text, escaped) over `content` (HTML, as given).
+std::string html_section(std::string_view heading, std::string_view content);
+
+// A section of one figure: `svg` inline.
+std::string html_figure_section(std::string_view heading, std::string_view svg);
+
+// The section listing `warnings` (an array of a document's warnings); empty when there are none.
+std::string html_warnings_section(const nlohmann::json& warnings);
+
+// The section showing the request a page answers, as indented JSON.
+std::string html_request_section(const nlohmann::json& request);
+
 }  // namespace indicial::service

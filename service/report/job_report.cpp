@@ -39,6 +39,7 @@ std::string status_section(const Job& job) {
                      "</span></p>\n";
   std::vector<std::vector<std::string>> rows = {{"progress", short_number(job.progress)},
                                                 {"created", escape_xml(job.created)}};
+  if (job.phase) rows.push_back({"phase", escape_xml(to_string(*job.phase))});
   if (job.started) rows.push_back({"started", escape_xml(*job.started)});
   if (job.finished) rows.push_back({"finished", escape_xml(*job.finished)});
   if (job.error) rows.push_back({"error", escape_xml(*job.error)});
@@ -128,18 +129,13 @@ std::string summary_section(const Json& result) {
 }
 
 std::string warnings_and_timing(const Json& result) {
-  std::string html;
-  if (result.contains("warnings") && !result["warnings"].empty()) {
-    html += "<section>\n<h2>Warnings</h2>\n<ul>\n";
-    for (const Json& warning : result["warnings"]) html += html_warning(warning);
-    html += "</ul>\n</section>\n";
-  }
+  std::string html = html_warnings_section(result.value("warnings", Json::array()));
   if (result.contains("timing") && result["timing"].is_object()) {
     std::vector<std::vector<std::string>> rows;
     for (const auto& [name, value] : result["timing"].items()) {
       rows.push_back({escape_xml(name), html_cell(value)});
     }
-    html += "<section>\n<h2>Timing</h2>\n" + html_table({}, rows) + "</section>\n";
+    html += html_section("Timing", html_table({}, rows));
   }
   return html;
 }
@@ -160,15 +156,13 @@ std::string job_report_html(const Job& job, const Json& result, const std::strin
   body += status_section(job);
   if (finished) {
     body += verdict_section(result);
-    body += "<section>\n<h2>Response</h2>\n<figure>\n" + plot_svg + "</figure>\n</section>\n";
+    body += html_figure_section("Response", plot_svg);
     body += summary_section(result);
     body += warnings_and_timing(result);
   }
-  body +=
-      "<section>\n<h2>Request</h2>\n<pre>" +
-      escape_xml(request.is_null() ? job.request
-                                   : request.dump(2, ' ', false, Json::error_handler_t::replace)) +
-      "</pre>\n</section>\n";
+  body += request.is_null()
+              ? html_section("Request", "<pre>" + escape_xml(job.request) + "</pre>\n")
+              : html_request_section(request);
   const bool unfinished = job.status == JobStatus::kQueued || job.status == JobStatus::kRunning;
   return html_document("Job " + job.id, body, unfinished ? kUnfinishedRefreshS : 0);
 }

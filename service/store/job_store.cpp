@@ -19,11 +19,19 @@ constexpr char kJobList = 'j';
 
 constexpr std::array<std::string_view, 5> kStatusNames = {"queued", "running", "succeeded",
                                                           "failed", "cancelled"};
+constexpr std::array<std::string_view, 4> kPhaseNames = {"fitting", "marching", "checking",
+                                                         "storing"};
 
 const std::string kJobColumns =
-    "id, status, progress, request, created, started, finished, error, attempts, seq";
+    "id, status, progress, request, created, started, finished, error, attempts, seq, phase, "
+    "expected_finish";
 const std::string kReturningJob = " RETURNING " + kJobColumns;
 constexpr int kSeqColumn = 9;
+
+std::optional<JobPhase> stored_phase(const std::optional<std::string>& name) {
+  if (!name) return std::nullopt;
+  return parse_job_phase(*name);
+}
 
 Job read_job(const sqlite::Query& query) {
   const std::optional<JobStatus> status = parse_job_status(query.text(1));
@@ -36,7 +44,9 @@ Job read_job(const sqlite::Query& query) {
              query.optional_text(5),
              query.optional_text(6),
              query.optional_text(7),
-             static_cast<int>(query.integer(8))};
+             static_cast<int>(query.integer(8)),
+             stored_phase(query.optional_text(10)),
+             query.optional_real(11)};
 }
 
 std::optional<Job> first_job(sqlite::Query& query) {
@@ -65,6 +75,15 @@ std::string_view to_string(JobStatus status) {
 std::optional<JobStatus> parse_job_status(std::string_view text) {
   for (std::size_t i = 0; i < kStatusNames.size(); ++i) {
     if (kStatusNames[i] == text) return static_cast<JobStatus>(i);
+  }
+  return std::nullopt;
+}
+
+std::string_view to_string(JobPhase phase) { return kPhaseNames[static_cast<std::size_t>(phase)]; }
+
+std::optional<JobPhase> parse_job_phase(std::string_view text) {
+  for (std::size_t i = 0; i < kPhaseNames.size(); ++i) {
+    if (kPhaseNames[i] == text) return static_cast<JobPhase>(i);
   }
   return std::nullopt;
 }
@@ -106,8 +125,8 @@ std::int64_t Store::count_jobs_with_status(JobStatus status) const {
 
 std::optional<Job> Store::claim_next_queued() {
   static const std::string sql =
-      "UPDATE jobs SET status = 'running', started = ?1, finished = NULL, error = NULL, "
-      "progress = 0, attempts = attempts + 1 "
+      "UPDATE jobs SET status = 'running', phase = 'fitting', expected_finish = NULL, "
+      "started = ?1, finished = NULL, error = NULL, progress = 0, attempts = attempts + 1 "
       "WHERE id = (SELECT id FROM jobs WHERE status = 'queued' ORDER BY seq LIMIT 1) "
       "AND status = 'queued'" +
       kReturningJob;
@@ -116,15 +135,18 @@ std::optional<Job> Store::claim_next_queued() {
   });
 }
 
-bool Store::update_progress(const std::string& id, double progress) {
+bool Store::update_progress(const std::string& id, JobPhase phase, double progress,
+                            std::optional<double> expected_finish) {
   if (!(progress >= 0.0 && progress <= 1.0)) {
     throw std::invalid_argument("job progress must lie in [0, 1]");
   }
   return in_write_transaction(*pool_, writable_, [&](sqlite::Connection& connection) {
-    connection.query("UPDATE jobs SET progress = ?2 WHERE id = ?1 AND status = 'running'")
-        .bind_text(1, id)
-        .bind_real(2, progress)
-        .run();
+    sqlite::Query update = connection.query(
+        "UPDATE jobs SET progress = ?2, phase = ?3, expected_finish = ?4 "
+        "WHERE id = ?1 AND status = 'running'");
+    update.bind_text(1, id).bind_real(2, progress).bind_text(3, to_string(phase));
+    if (expected_finish) update.bind_real(4, *expected_finish);
+    update.run();
     return connection.changes() == 1;
   });
 }
@@ -132,7 +154,8 @@ bool Store::update_progress(const std::string& id, double progress) {
 JobTransition Store::finish_job(const std::string& id, const std::string& result_body,
                                 const std::string& etag) {
   static const std::string sql =
-      "UPDATE jobs SET status = 'succeeded', progress = 1, finished = ?2 "
+      "UPDATE jobs SET status = 'succeeded', phase = NULL, expected_finish = NULL, "
+      "progress = 1, finished = ?2 "
       "WHERE id = ?1 AND status = 'running'" +
       kReturningJob;
   // A large body is written part by part, each part in a transaction of its own, so that no
@@ -176,7 +199,8 @@ std::size_t Store::stage_result_parts(const std::string& id, const std::string& 
 
 JobTransition Store::fail_job(const std::string& id, const std::string& reason) {
   static const std::string sql =
-      "UPDATE jobs SET status = 'failed', error = ?2, finished = ?3 "
+      "UPDATE jobs SET status = 'failed', phase = NULL, expected_finish = NULL, "
+      "error = ?2, finished = ?3 "
       "WHERE id = ?1 AND status IN ('queued', 'running')" +
       kReturningJob;
   return in_write_transaction(*pool_, writable_, [&](sqlite::Connection& connection) {
@@ -188,7 +212,7 @@ JobTransition Store::fail_job(const std::string& id, const std::string& reason) 
 
 JobTransition Store::cancel_job(const std::string& id) {
   static const std::string sql =
-      "UPDATE jobs SET status = 'cancelled', finished = ?2 "
+      "UPDATE jobs SET status = 'cancelled', phase = NULL, expected_finish = NULL, finished = ?2 "
       "WHERE id = ?1 AND status IN ('queued', 'running')" +
       kReturningJob;
   return in_write_transaction(*pool_, writable_, [&](sqlite::Connection& connection) {
@@ -229,8 +253,8 @@ RecoveryCounts Store::recover_after_restart(int max_attempts) {
     RecoveryCounts counts;
     connection
         .query(
-            "UPDATE jobs SET status = 'failed', finished = ?2, "
-            "error = 'interrupted ' || attempts || ' times by a service restart' "
+            "UPDATE jobs SET status = 'failed', phase = NULL, expected_finish = NULL, "
+            "finished = ?2, error = 'interrupted ' || attempts || ' times by a service restart' "
             "WHERE status = 'running' AND attempts >= ?1")
         .bind_integer(1, max_attempts)
         .bind_text(2, utc_now())
@@ -238,7 +262,8 @@ RecoveryCounts Store::recover_after_restart(int max_attempts) {
     counts.failed = connection.changes();
     connection
         .query(
-            "UPDATE jobs SET status = 'queued', started = NULL, progress = 0 "
+            "UPDATE jobs SET status = 'queued', phase = NULL, expected_finish = NULL, "
+            "started = NULL, progress = 0 "
             "WHERE status = 'running'")
         .run();
     counts.requeued = connection.changes();

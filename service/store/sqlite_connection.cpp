@@ -63,6 +63,11 @@ std::int64_t Query::integer(int column) const { return sqlite3_column_int64(stat
 
 double Query::real(int column) const { return sqlite3_column_double(statement_, column); }
 
+std::optional<double> Query::optional_real(int column) const {
+  if (sqlite3_column_type(statement_, column) == SQLITE_NULL) return std::nullopt;
+  return real(column);
+}
+
 Connection::Connection(const std::string& path) {
   // NOMUTEX: the pool guarantees one thread at a time per connection.
   const int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX;

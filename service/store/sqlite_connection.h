@@ -48,6 +48,7 @@ class Query {
   std::optional<std::string> optional_text(int column) const;  // nullopt for SQL NULL
   std::int64_t integer(int column) const;
   double real(int column) const;
+  std::optional<double> optional_real(int column) const;  // nullopt for SQL NULL
 
  private:
   sqlite3_stmt* statement_;

@@ -21,6 +21,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "job_phase.h"
+
 namespace indicial::service {
 
 namespace sqlite {
@@ -127,6 +129,9 @@ struct Job {
   std::optional<std::string> finished;  // when it reached succeeded, failed or cancelled
   std::optional<std::string> error;     // why it failed
   int attempts;                         // how many times a runner has claimed it
+  std::optional<JobPhase> phase = {};   // while running: what it is doing
+  // While marching: when the march is expected to end, in seconds since the Unix epoch.
+  std::optional<double> expected_finish = {};
 };
 
 struct JobResult {
@@ -182,7 +187,9 @@ class Store {
   // queued -> running for the oldest queued job: sets started, adds one to attempts.
   std::optional<Job> claim_next_queued();
   // Only while running; false otherwise, which tells a runner its job was cancelled.
-  bool update_progress(const std::string& id, double progress);
+  // `expected_finish` is in seconds since the Unix epoch.
+  bool update_progress(const std::string& id, JobPhase phase, double progress,
+                       std::optional<double> expected_finish = std::nullopt);
   // running -> succeeded, storing the result in the same transaction; a result over
   // kResultPartBytes is first written in parts of that size, one transaction each.
   JobTransition finish_job(const std::string& id, const std::string& result_body,

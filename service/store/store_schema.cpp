@@ -63,6 +63,12 @@ ALTER TABLE fits ADD COLUMN listed_blades TEXT;
 UPDATE fits SET listed_cascade = body -> '$.cascade', listed_ibpa_deg = body -> '$.ibpa_deg',
   listed_fit = body -> '$.fit', listed_blades = body -> '$.blades' WHERE json_valid(body);
 )sql",
+      // 4: what a running job is doing, and when its march is expected to end.
+      R"sql(
+ALTER TABLE jobs ADD COLUMN phase TEXT
+  CHECK (phase IN ('fitting', 'marching', 'checking', 'storing'));
+ALTER TABLE jobs ADD COLUMN expected_finish REAL;
+)sql",
   };
   return migrations;
 }

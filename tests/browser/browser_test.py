@@ -4,9 +4,10 @@ Every SVG picture (job plots of a 4-blade, a mistuned and a 16-blade rotor; a fi
 V-g/V-f diagrams of a flutter sweep and the damping against IBPA of a stability analysis) is
 rendered by rsvg-convert: the PNG must not be blank, and, rendered onto a canvas with a margin
 around the picture's own, nothing may fall outside the picture (no title or legend overflows).
-The index, each job report, the fit report and the flutter page are loaded by headless
-Chromium: the page must log no console message (the pages run no script, so any message is an
-error or a violation of the Content-Security-Policy), its DOM must hold what the page shows, and
+The index, each job report, the fit report, the flutter and the stability pages are loaded by
+headless Chromium: the page must log no console message (the pages run no script, so any
+message is an error or a violation of the Content-Security-Policy), its DOM must hold what the
+page shows, and
 its screenshot must not be blank.
 Usage: INDICIAL_URL=http://127.0.0.1:PORT python3 tests/browser/browser_test.py
 """
@@ -151,21 +152,26 @@ def main():
     for name, job_id in jobs.items():
         check_svg("job_" + name, request(f"/v1/jobs/{job_id}/plot.svg")[2].decode())
     check_svg("fit", request(f"/v1/fits/{fit_id}/plot.svg")[2].decode())
-    # The pictures of a flutter sweep and of a stability analysis, and the sweep's page: a POST
-    # answer, so loaded from a file, under its Content-Security-Policy as a meta element (which
+    # The pictures of a flutter sweep and of a stability analysis, and their pages: POST
+    # answers, so loaded from files, under its Content-Security-Policy as a meta element (which
     # cannot carry frame-ancestors).
     svg = "image/svg+xml"
     check_svg("flutter", request("/v1/flutter", example("flutter_reference"), svg)[2].decode())
     check_svg("stability",
               request("/v1/stability", example("stability_reference"), svg)[2].decode())
-    _, headers, page = request("/v1/flutter", example("flutter_reference"), "text/html")
-    policy = "; ".join(d for d in headers["Content-Security-Policy"].split("; ")
-                       if not d.startswith("frame-ancestors"))
-    flutter_page = os.path.join(WORK, "flutter.html")
-    with open(flutter_page, "w") as file:
-        file.write(page.decode().replace(
-            "<head>\n", f'<head>\n<meta http-equiv="Content-Security-Policy" content="{policy}">\n',
-            1))
+    mistuned_stability = example("stability_reference")
+    mistuned_stability["mistuning"] = example("mistuned_rotor")["mistuning"]
+    posted_pages = {}
+    for name, route, body in [("flutter", "/v1/flutter", example("flutter_reference")),
+                              ("stability", "/v1/stability", mistuned_stability)]:
+        _, headers, page = request(route, body, "text/html")
+        policy = "; ".join(d for d in headers["Content-Security-Policy"].split("; ")
+                           if not d.startswith("frame-ancestors"))
+        posted_pages[name] = os.path.join(WORK, name + ".html")
+        with open(posted_pages[name], "w") as file:
+            file.write(page.decode().replace(
+                "<head>\n",
+                f'<head>\n<meta http-equiv="Content-Security-Policy" content="{policy}">\n', 1))
 
     check_page("index", "/", ["Recent jobs", "Recent fits", jobs["tuned"], fit_id])
     check_page("job_tuned", f"/v1/jobs/{jobs['tuned']}/report.html",
@@ -173,8 +179,10 @@ def main():
     check_page("job_blades16", f"/v1/jobs/{jobs['blades16']}/report.html",
                ["amplitude per blade", "B = 16"])
     check_page("fit", f"/v1/fits/{fit_id}/report.html", ["Fit quality", "IBPA 270.0°"])
-    check_page("flutter", "file://" + flutter_page, ["Flutter at U = ", "Divergence at U = ",
-                                                     "flutter-point", "Request"])
+    check_page("flutter", "file://" + posted_pages["flutter"],
+               ["Flutter at U = ", "Divergence at U = ", "flutter-point", "Request"])
+    check_page("stability", "file://" + posted_pages["stability"],
+               ["Unstable: a mode grows", "Mistuned rotor", "least-damped-mode", "Request"])
 
     if failures:
         print(f"{len(failures)} failure(s); renderings kept in {WORK}")

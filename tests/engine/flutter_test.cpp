@@ -1,6 +1,9 @@
 // The flutter sweep against the stability analysis at the velocities it finds, against the
 // flutter equation of the coefficient solver solved here at complex frequency (no fit), and the
-// divergence velocity against its closed form.
+// divergence velocity against its closed form. A mistuned rotor's sweep: mistuned by round-off it
+// flutters where the tuned rotor does; really mistuned, the stability analysis of the whole
+// rotor has a mode of zero damping at its flutter velocity, and its march (time integration, not
+// an eigenproblem) decays below that velocity and grows above it.
 #include "indicial/flutter.h"
 
 #include <algorithm>
@@ -10,6 +13,7 @@
 #include "indicial/cascade_fit.h"
 #include "indicial/coefficients.h"
 #include "indicial/input_error.h"
+#include "indicial/march.h"
 #include "indicial/stability.h"
 
 using indicial::Complex;
@@ -71,6 +75,25 @@ Complex flutter_determinant(const indicial::CoefficientSolver& solver, double ve
   const Complex m22 = kBlade.inertia / (rho * c * c * c * c) * p * p +
                       kBlade.torsion_stiffness / (rho * u * u * c * c) - coefficients.moment_alpha;
   return m11 * m22 - m12 * m21;
+}
+
+// Torsion stiffness alternating (1 + share), (1 - share) around the blades.
+std::vector<indicial::BladeProperties> alternating(double share) {
+  std::vector<indicial::BladeProperties> blades(4, kBlade);
+  for (int n = 0; n < 4; ++n) blades[n].torsion_stiffness *= n % 2 ? 1 - share : 1 + share;
+  return blades;
+}
+
+// The largest |h| and |alpha| c (both in m) over the blades in the samples [from, to) of a march.
+double largest_motion(const indicial::MarchHistories& histories, std::size_t from, std::size_t to) {
+  double largest = 0.0;
+  for (std::size_t i = from; i < to; ++i) {
+    for (int n = 0; n < 4; ++n) {
+      largest = std::max(
+          {largest, std::abs(histories.h(i, n)), std::abs(histories.alpha(i, n)) * kChord});
+    }
+  }
+  return largest;
 }
 
 }  // namespace
@@ -230,4 +253,73 @@ TEST_CASE("a sweep that starts above the flutter velocity says so instead of a c
     warned = warned || warning.find("unstable already at the first velocity") != std::string::npos;
   }
   CHECK(warned);
+}
+
+TEST_CASE("a rotor mistuned by round-off flutters where the tuned rotor does", "[flutter]") {
+  const indicial::FlutterOptions options = sweep(20.0, 400.0, 39);
+  const auto tuned = indicial::flutter_analysis(kBlade, reference_rotor(), options);
+  const auto mistuned =
+      indicial::mistuned_flutter_analysis(alternating(1e-9), reference_rotor(), options);
+  CHECK(mistuned.mistuned);
+  CHECK_FALSE(tuned.mistuned);
+  CHECK(mistuned.curves.size() == 2 * 4);
+  REQUIRE(tuned.flutter);
+  REQUIRE(mistuned.flutter);
+  CHECK(mistuned.flutter->velocity == Approx(tuned.flutter->velocity).epsilon(1e-6));
+  CHECK(mistuned.flutter->frequency_hz == Approx(tuned.flutter->frequency_hz).epsilon(1e-6));
+  CHECK(mistuned.flutter->ibpa_index == tuned.flutter->ibpa_index);
+  REQUIRE(tuned.divergence);
+  REQUIRE(mistuned.divergence);
+  CHECK(mistuned.divergence->velocity == Approx(tuned.divergence->velocity).epsilon(1e-6));
+}
+
+TEST_CASE(
+    "a mistuned rotor's flutter velocity is where the whole rotor has a mode of zero damping "
+    "and its march turns from decay to growth",
+    "[flutter][march]") {
+  const std::vector<indicial::BladeProperties> blades = alternating(0.05);
+  const auto analysis =
+      indicial::mistuned_flutter_analysis(blades, reference_rotor(), sweep(20.0, 400.0, 39));
+  REQUIRE(analysis.flutter);
+  const double flutter = analysis.flutter->velocity;
+  // The stability analysis of the whole rotor at that velocity.
+  double least = INFINITY;
+  for (const auto& mode :
+       indicial::rotor_modes(blades, {kDensity, flutter, kChord}, reference_rotor())) {
+    least = std::min(least, mode.damping_ratio);
+  }
+  CHECK(std::abs(least) < 1e-6);
+  // The march of the same rotor (blade 0 bent, blade 2 twisted), 15 % below and above: over its
+  // second half, where the other modes have died away, the least-damped mode alone decays or grows.
+  indicial::MarchOptions settings;
+  settings.end_time = 1.0;
+  settings.steps = 20000;
+  indicial::InitialConditions start;
+  start.h = {0.002, 0.0, 0.0, 0.0};
+  start.alpha = {0.0, 0.0, 0.01, 0.0};
+  const std::size_t quarter = static_cast<std::size_t>(settings.steps) / 4;
+  for (double factor : {0.85, 1.15}) {
+    const auto histories = indicial::march(blades, {kDensity, factor * flutter, kChord},
+                                           reference_rotor(), start, settings)
+                               .histories;
+    const double early = largest_motion(histories, 2 * quarter, 3 * quarter);
+    const double late = largest_motion(histories, 3 * quarter, 4 * quarter + 1);
+    double least_there = INFINITY;
+    for (const auto& mode :
+         indicial::rotor_modes(blades, {kDensity, factor * flutter, kChord}, reference_rotor())) {
+      least_there = std::min(least_there, mode.damping_ratio);
+    }
+    INFO("U = " << factor << " U_f, least damping ratio " << least_there << ": largest motion "
+                << early << " then " << late);
+    CHECK((factor < 1.0 ? least_there > 0.0 : least_there < 0.0));
+    CHECK((factor < 1.0 ? late < early : late > early));
+  }
+}
+
+TEST_CASE("a mistuned sweep needs one blade per phase angle", "[flutter]") {
+  std::vector<indicial::BladeProperties> three = alternating(0.05);
+  three.pop_back();
+  CHECK_THROWS_AS(
+      indicial::mistuned_flutter_analysis(three, reference_rotor(), sweep(20.0, 100.0, 3)),
+      indicial::InputError);
 }

@@ -79,7 +79,7 @@ inline JobFunction fake_march(std::shared_ptr<FakeMarch> march) {
     if (march->fail) throw RequestError("/structure/mass", "the fake march refuses this rotor");
     if (march->fail_internally) throw std::runtime_error("SQLite: disk I/O error (internal)");
     for (double done = 0.0; march->hold || done == 0.0; done = std::min(done + 1e-3, 0.99)) {
-      if (!progress(done)) {
+      if (!progress(JobPhase::kMarching, done)) {
         ++march->stopped;
         return std::nullopt;
       }

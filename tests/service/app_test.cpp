@@ -148,6 +148,8 @@ TEST_CASE("a job is accepted with 202 and Location, and its result is served wit
   const std::string id = job["id"];
   CHECK(header(accepted, "Location") == "/v1/jobs/" + id);
   CHECK(job["progress"] == 0.0);
+  CHECK(job["phase"].is_null());
+  CHECK(job["eta_seconds"].is_null());
   CHECK(job["started"].is_null());
   CHECK(job["links"]["self"] == "/v1/jobs/" + id);
   CHECK(job["links"]["result"] == "/v1/jobs/" + id + "/result");
@@ -157,6 +159,8 @@ TEST_CASE("a job is accepted with 202 and Location, and its result is served wit
       wait_for_job(running.app, id, [](const Json& j) { return has_status(j, "succeeded"); });
   REQUIRE(done["status"] == "succeeded");
   CHECK(done["progress"] == 1.0);
+  CHECK(done["phase"].is_null());
+  CHECK(done["eta_seconds"].is_null());
   CHECK(done["error"].is_null());
   const HttpResponse status = call(running.app, "GET", "/v1/jobs/" + id);
   CHECK(header(status, "Retry-After").empty());
@@ -192,6 +196,12 @@ TEST_CASE("an unfinished job says Retry-After and its result and plot are 409 un
   const HttpResponse status = call(running.app, "GET", "/v1/jobs/" + id);
   CHECK(body_of(status)["status"] == "running");
   CHECK(header(status, "Retry-After") == "1");
+  // Marching at a measured rate: the phase and a time left.
+  const Json marching = wait_for_job(running.app, id, [](const Json& j) {
+    return j["phase"] == "marching" && j["eta_seconds"].is_number();
+  });
+  CHECK(marching["eta_seconds"].get<double>() >= 0.0);
+  CHECK(marching["progress"].get<double>() > 0.0);
   for (const std::string suffix : {"/result", "/plot.svg"}) {
     const HttpResponse early = call(running.app, "GET", "/v1/jobs/" + id + suffix);
     CHECK(early.status == 409);

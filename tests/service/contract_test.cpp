@@ -181,6 +181,10 @@ TEST_CASE("every declared response of the service satisfies its OpenAPI schema",
                      get("/v1/jobs/" + done + suffix, fresh->get_header_value("ETag")));
       contract.check(pattern, "get", get(std::string("/v1/jobs/none") + suffix));
     }
+    contract.check("/v1/jobs/{id}/plot.svg", "get",
+                   get("/v1/jobs/" + done + "/plot.svg?forces=true"));
+    contract.check("/v1/jobs/{id}/plot.svg", "get",
+                   get("/v1/jobs/" + done + "/plot.svg?forces=maybe"));
     for (const char* accept : {"text/csv", "application/x-npz", "image/png"}) {
       contract.check("/v1/jobs/{id}/result", "get",
                      client.Get(("/v1/jobs/" + done + "/result").c_str(),

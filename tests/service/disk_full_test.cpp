@@ -70,7 +70,7 @@ TEST_CASE("on a full database writes answer 507, health degrades and a result wa
   JobFunction march = [&release](const Json& request,
                                  const JobProgress& progress) -> std::optional<Json> {
     while (!release) {
-      if (!progress(0.5)) return std::nullopt;
+      if (!progress(JobPhase::kMarching, 0.5)) return std::nullopt;
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     Json result = fake_job_result(request);

@@ -79,7 +79,8 @@ TEST_CASE("the reference fit's misses at 90 and 270 deg are warnings in every do
   CHECK(warned(forces_document(forces_on_four, limits, nullptr).at("warnings")) == missed);
   Json job = job_request();
   job["time"] = {{"end", 0.01}, {"steps", 40}};
-  const auto result = job_result_document(job, limits, nullptr, [](double) { return true; });
+  const auto result =
+      job_result_document(job, limits, nullptr, [](JobPhase, double) { return true; });
   REQUIRE(result);
   CHECK(warned(result->at("warnings")) == missed);
 

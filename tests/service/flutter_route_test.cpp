@@ -103,6 +103,32 @@ TEST_CASE("POST /v1/flutter answers the reference rotor with its flutter and div
   CHECK(document["divergence"]["ibpa_deg"] == 180.0);
 }
 
+TEST_CASE("POST /v1/flutter sweeps a mistuned rotor as one system", "[flutter][app]") {
+  RunningApp running;
+  std::ifstream file(std::string(INDICIAL_SOURCE_DIR) + "/clients/examples/flutter_mistuned.json");
+  Json request = Json::parse(file);
+  const auto answer = call(running.app, "POST", "/v1/flutter", request.dump());
+  INFO(answer.body.substr(0, 400));
+  REQUIRE(answer.status == 200);
+  const Json document = Json::parse(answer.body);
+  CHECK(SchemaValidator::published().validate("FlutterResponse", document).empty());
+  CHECK(document["mistuned"] == true);
+  CHECK(document["curves"].size() == 8);  // the rotor's 2 B modes
+  REQUIRE(document["flutter"].is_object());
+  CHECK(document["flutter"]["determinant_check"].is_null());  // no single IBPA to check
+  CHECK(std::abs(document["flutter"]["damping_ratio"].get<double>()) < 1e-6);
+  if (document["divergence"].is_object()) CHECK(document["divergence"]["ibpa_deg"].is_null());
+  // The tuned sweep of the same request is another answer.
+  request.erase("mistuning");
+  const Json tuned = Json::parse(call(running.app, "POST", "/v1/flutter", request.dump()).body);
+  CHECK(tuned["mistuned"] == false);
+  CHECK(tuned["flutter"]["velocity"] != document["flutter"]["velocity"]);
+  // A mistuned sweep of more blades than its limit is refused up front.
+  request["blades"] = indicial::service::kMaxMistunedFlutterBlades + 1;
+  request["mistuning"] = {{{"blade", 0}, {"torsion_stiffness", 221.55}}};
+  CHECK(rejected_pointer(running, request) == "/blades");
+}
+
 TEST_CASE("a flutter sweep below the flutter velocity answers flutter null", "[flutter][app]") {
   RunningApp running;
   Json request = flutter_example();

@@ -44,7 +44,7 @@ struct MarchCounts {
 // A march that reports progress every millisecond until told to stop.
 JobFunction march_until_stopped(MarchCounts& counts) {
   return [&counts](const Json&, const JobProgress& progress) -> std::optional<Json> {
-    while (progress(0.5)) {
+    while (progress(JobPhase::kMarching, 0.5)) {
       ++counts.reports;
       std::this_thread::sleep_for(milliseconds(1));
     }
@@ -65,7 +65,7 @@ bool eventually(Predicate done) {
 
 JobFunction echo_march() {
   return [](const Json& request, const JobProgress& progress) -> std::optional<Json> {
-    if (!progress(1.0)) return std::nullopt;
+    if (!progress(JobPhase::kMarching, 1.0)) return std::nullopt;
     return Json{{"echo", request}};
   };
 }
@@ -151,7 +151,7 @@ TEST_CASE("the first progress report is written at once, later ones once an inte
     std::vector<double> stored;
     const JobFunction march = [&](const Json&, const JobProgress& progress) -> std::optional<Json> {
       for (int step = 1; step <= 20; ++step) {
-        if (!progress(step / 100.0)) return std::nullopt;
+        if (!progress(JobPhase::kMarching, step / 100.0)) return std::nullopt;
         stored.push_back(store->get_job(id)->progress);
       }
       return Json::object();

@@ -1,5 +1,5 @@
-// POST /v1/flutter and POST /v1/stability as pictures: the Accept header picks JSON, SVG (or,
-// for the sweep, an HTML page), 406 for what is not offered before anything is computed; the
+// POST /v1/flutter and POST /v1/stability as pictures: the Accept header picks JSON, SVG or an
+// HTML page, 406 for what is not offered before anything is computed; the
 // picture marks the flutter point of the JSON answer and the least-damped mode of the JSON
 // answer where its axes put them.
 #include <catch2/catch.hpp>
@@ -126,11 +126,10 @@ TEST_CASE("an Accept header taking none of the offered types gets 406 before any
       const Json problem = Json::parse(refused.body);
       CHECK(problem["offered"][0] == "application/json");
       CHECK(problem["offered"][1] == "image/svg+xml");
+      CHECK(problem["offered"][2] == "text/html");
     }
   }
   CHECK(running.march->computations_started == 0);
-  // Only the sweep has an HTML page.
-  CHECK(post(running, "/v1/stability", Json::object(), "text/html").status == 406);
   // Bad bodies get their usual answers whatever the picked type.
   CHECK(post(running, "/v1/flutter", Json::object(), "image/svg+xml").status == 422);
 }
@@ -167,4 +166,24 @@ TEST_CASE("POST /v1/stability as SVG marks the JSON answer's least-damped mode",
     CHECK(dot.number("cx") == Approx(panels[p].x.pixel(least_ibpa)).margin(0.1));
     CHECK(dot.number("cy") == Approx(panels[p].y.pixel(marked_y[p])).margin(0.1));
   }
+
+  // The page: the verdict, the least-damped mode in words, the picture, the tables, the request.
+  const HttpResponse page = post(running, "/v1/stability", request, "text/html");
+  REQUIRE(page.status == 200);
+  CHECK(page.content_type == "text/html; charset=utf-8");
+  CHECK(header(page, "Content-Security-Policy") ==
+        indicial::service::html_content_security_policy());
+  const std::string verdict =
+      document["stable"].get<bool>() ? "Stable: every mode decays" : "Unstable: a mode grows";
+  const std::string least_words = "Least-damped mode: IBPA " +
+                                  indicial::service::short_number(least_ibpa) + "°, " +
+                                  indicial::service::short_number(least_frequency) + " Hz";
+  for (const std::string& text :
+       {verdict, least_words, std::string("least-damped-mode"), std::string("<h2>Tuned rotor</h2>"),
+        std::string("<h2>Request</h2>")}) {
+    INFO(text);
+    CHECK(page.body.find(text) != std::string::npos);
+  }
+  CHECK(page.body.find("<h2>Mistuned rotor</h2>") == std::string::npos);
+  CHECK(page.body.find("<script") == std::string::npos);
 }

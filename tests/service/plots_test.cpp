@@ -9,6 +9,7 @@
 
 using indicial::service::job_case_title;
 using indicial::service::job_plot_svg;
+using indicial::service::JobPlotOptions;
 using indicial::service::kMostBladesDrawnEach;
 using Json = nlohmann::json;
 
@@ -20,17 +21,21 @@ std::size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 
-// Blade n moves as h = (n + 1) mm cos(t), alpha = 0.1 (n + 1) deg sin(t), over one period.
+// Blade n moves as h = (n + 1) mm cos(t), alpha = 0.1 (n + 1) deg sin(t), over one period, under
+// a lift -2 (n + 1) N/m cos(t) and a moment 0.01 (n + 1) N m/m sin(t).
 Json result_of(int blades) {
   Json t = Json::array(), histories = Json::array();
   for (int i = 0; i <= 100; ++i) t.push_back(2.0 * M_PI * i / 100);
   for (int n = 0; n < blades; ++n) {
-    Json h = Json::array(), alpha = Json::array();
+    Json h = Json::array(), alpha = Json::array(), lift = Json::array(), moment = Json::array();
     for (const Json& time : t) {
       h.push_back(1e-3 * (n + 1) * std::cos(time.get<double>()));
       alpha.push_back(0.1 * (n + 1) * std::sin(time.get<double>()));
+      lift.push_back(-2.0 * (n + 1) * std::cos(time.get<double>()));
+      moment.push_back(0.01 * (n + 1) * std::sin(time.get<double>()));
     }
-    histories.push_back({{"blade", n}, {"h", h}, {"alpha_deg", alpha}});
+    histories.push_back(
+        {{"blade", n}, {"h", h}, {"alpha_deg", alpha}, {"lift", lift}, {"moment", moment}});
   }
   return {{"t", t}, {"blades", histories}};
 }
@@ -75,4 +80,21 @@ TEST_CASE("a large rotor is drawn as an envelope and per-blade amplitudes", "[sv
   CHECK(svg.find(">blade 63 (largest)<") != std::string::npos);  // blade 63 moves the most
   // A marker per blade for the largest and RMS amplitudes, and the legends' two markers.
   CHECK(count(svg, "<circle") == 2 * (2 * 64 + 2));
+}
+
+TEST_CASE("lift and moment are drawn when asked for, for small and large rotors", "[svg][plots]") {
+  const std::string motion = job_plot_svg(result_of(4), request_of(4));
+  CHECK(motion.find(">Lift<") == std::string::npos);
+  const std::string forces =
+      job_plot_svg(result_of(4), request_of(4), JobPlotOptions{.forces = true});
+  for (const char* title : {">Bending<", ">Torsion<", ">Lift<", ">Moment<"}) {
+    CHECK(count(forces, title) == 1);
+  }
+  CHECK(count(forces, "<polyline") == 4 * 4);
+  CHECK(forces.find("N m/m") != std::string::npos);
+  const std::string large =
+      job_plot_svg(result_of(64), request_of(64), JobPlotOptions{.forces = true});
+  CHECK(large.find(">Lift envelope over 64 blades<") != std::string::npos);
+  CHECK(large.find(">Moment amplitude per blade<") != std::string::npos);
+  CHECK(count(large, "<polyline") == 4 * 4);
 }

@@ -296,6 +296,8 @@ TEST_CASE("response documents are checked against their schemas too", "[schema]"
   json resource = {{"id", "j1"},
                    {"status", "queued"},
                    {"progress", 0.0},
+                   {"phase", nullptr},
+                   {"eta_seconds", nullptr},
                    {"created", "2024-05-01T12:00:00Z"},
                    {"started", nullptr},
                    {"finished", nullptr},
@@ -306,7 +308,13 @@ TEST_CASE("response documents are checked against their schemas too", "[schema]"
                      {"plot", "/v1/jobs/j1/plot.svg"}}}};
   CHECK(errors_of("Job", resource).empty());
   resource["started"] = "2024-05-01T12:00:01.250Z";
+  resource["status"] = "running";
+  resource["phase"] = "marching";
+  resource["eta_seconds"] = 12.5;
   CHECK(errors_of("Job", resource).empty());
+  resource["phase"] = "waiting";
+  CHECK_FALSE(errors_of("Job", resource).empty());
+  resource["phase"] = "marching";
   resource["created"] = "yesterday";
   check_single_error("Job", resource, "/created",
                      "must be an RFC 3339 date-time such as 2024-05-01T12:00:00Z");

@@ -148,3 +148,17 @@ TEST_CASE("a fluttering march is flagged diverging and a decaying one is not",
   }
   CHECK(!service::marched_envelope_diverges(forced));
 }
+
+TEST_CASE("the tuned table of a mistuned stability request is that of the nominal blade",
+          "[stability_block]") {
+  json tuned = example("stability_reference");
+  json mistuned = tuned;
+  // Blade 0 itself is mistuned: the tuned rotor is still the "structure" blade's.
+  mistuned["mistuning"] = {{{"blade", 0}, {"bending_stiffness", 1.1 * 394600.0}}};
+  const indicial::service::Limits limits;
+  const json nominal = indicial::service::stability_document(tuned, limits, nullptr);
+  const json with_mistuning = indicial::service::stability_document(mistuned, limits, nullptr);
+  CHECK(nominal["mistuned"].is_null());
+  REQUIRE(with_mistuning["mistuned"].is_object());
+  CHECK(with_mistuning["tuned"] == nominal["tuned"]);
+}

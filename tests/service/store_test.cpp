@@ -259,7 +259,7 @@ TEST_CASE("a job runs queued -> running -> succeeded and keeps its result", "[st
   CHECK(created.progress == 0.0);
   CHECK_FALSE(created.started);
 
-  CHECK_FALSE(store->update_progress(id, 0.5));  // not running yet
+  CHECK_FALSE(store->update_progress(id, JobPhase::kMarching, 0.5));  // not running yet
   const JobTransition early = store->finish_job(id, "{}", "etag");
   CHECK_FALSE(early.changed);
   REQUIRE(early.job);
@@ -272,17 +272,25 @@ TEST_CASE("a job runs queued -> running -> succeeded and keeps its result", "[st
   CHECK(claimed->status == JobStatus::kRunning);
   CHECK(claimed->attempts == 1);
   CHECK(claimed->started);
+  CHECK(claimed->phase == JobPhase::kFitting);
+  CHECK_FALSE(claimed->expected_finish);
   CHECK_FALSE(store->claim_next_queued());
 
-  CHECK(store->update_progress(id, 0.25));
+  CHECK(store->update_progress(id, JobPhase::kMarching, 0.25, 1.8e9));
   CHECK(store->get_job(id)->progress == 0.25);
-  CHECK_THROWS_AS(store->update_progress(id, 1.5), std::invalid_argument);
+  CHECK(store->get_job(id)->phase == JobPhase::kMarching);
+  CHECK(store->get_job(id)->expected_finish == 1.8e9);
+  CHECK(store->update_progress(id, JobPhase::kChecking, 1.0));
+  CHECK(store->get_job(id)->phase == JobPhase::kChecking);
+  CHECK_FALSE(store->get_job(id)->expected_finish);
+  CHECK_THROWS_AS(store->update_progress(id, JobPhase::kMarching, 1.5), std::invalid_argument);
 
   const JobTransition finished = store->finish_job(id, R"({"t":[0]})", R"("abc")");
   CHECK(finished.changed);
   REQUIRE(finished.job);
   CHECK(finished.job->status == JobStatus::kSucceeded);
   CHECK(finished.job->progress == 1.0);
+  CHECK_FALSE(finished.job->phase);
   CHECK(finished.job->finished);
   const std::optional<JobResult> result = store->get_result(id);
   REQUIRE(result);
@@ -310,7 +318,7 @@ TEST_CASE("a cancelled job can be neither claimed, advanced nor finished", "[sto
   const std::string running = store->create_job(new_job_id(), "{}").id;
   REQUIRE(store->claim_next_queued());
   CHECK(store->cancel_job(running).changed);
-  CHECK_FALSE(store->update_progress(running, 0.5));
+  CHECK_FALSE(store->update_progress(running, JobPhase::kMarching, 0.5));
   CHECK_FALSE(store->finish_job(running, "{}", "etag").changed);
   CHECK_FALSE(store->get_result(running));
   CHECK_FALSE(store->cancel_job(running).changed);
@@ -394,7 +402,7 @@ TEST_CASE("recovery re-queues interrupted jobs and fails them after max attempts
     REQUIRE(claimed);
     REQUIRE(claimed->id == interrupted);
     REQUIRE(claimed->attempts == attempt);
-    store->update_progress(interrupted, 0.5);
+    store->update_progress(interrupted, JobPhase::kMarching, 0.5);
     // The process dies here, leaving the job running; the next start recovers.
     const RecoveryCounts counts = Store::open(path)->recover_after_restart(kMaxAttempts);
     const Job job = *store->get_job(interrupted);
@@ -477,7 +485,7 @@ TEST_CASE("a healthy store answers ping and passes the integrity check", "[store
       store->insert_fit_if_absent(fit_key(name), body);
       store->create_job(new_job_id(), "{}");
       if (std::optional<Job> job = store->claim_next_queued()) {
-        store->update_progress(job->id, 0.5);
+        store->update_progress(job->id, JobPhase::kMarching, 0.5);
         store->finish_job(job->id, body, name);
       }
       if (i == 0 && write(ready, "1", 1) != 1) _exit(2);

@@ -88,6 +88,8 @@ struct DivergencePoint {
 };
 
 struct FlutterAnalysis {
+  int blades = 0;                             // B
+  bool mistuned = false;                      // the whole rotor was solved as one system
   std::vector<double> velocities;             // the sweep [m/s]
   std::vector<FlutterCurve> curves;           // by IBPA, then mode
   std::optional<FlutterPoint> flutter;        // empty: no crossing in the range
@@ -109,6 +111,17 @@ struct FlutterCheckInput {
 FlutterAnalysis flutter_analysis(const BladeProperties& blade, const RotorAeroModel& model,
                                  const FlutterOptions& options,
                                  const std::optional<FlutterCheckInput>& check = std::nullopt);
+
+// A mistuned rotor, one blade per phase angle of `model`: the whole rotor is one system, its
+// traveling waves coupled by the mistuning, so a curve is one of the rotor's 2 B structural modes
+// (mode = its order of frequency at the first velocity) and its ibpa_index (as that of the
+// flutter point) names the wave carrying the largest share of the mode's strain energy.
+// Divergence is found from the whole system's determinant (real for the rotor); its ibpa_index
+// is 0 and means nothing. There is no fit-free check: a mistuned rotor has no single IBPA whose
+// coefficients would give it. Cost: O((B (4 + lag states))^3) per velocity solved.
+FlutterAnalysis mistuned_flutter_analysis(const std::vector<BladeProperties>& blades,
+                                          const RotorAeroModel& model,
+                                          const FlutterOptions& options);
 
 // The check itself, at velocity U for wave `ibpa_index` whose fitted eigenvalue is
 // `eigenvalue` [1/s] (near the imaginary axis).
