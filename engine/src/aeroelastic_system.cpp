@@ -5,6 +5,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "coupling_waves.h"
 #include "indicial/cascade.h"
 #include "indicial/input_error.h"
 
@@ -24,6 +25,22 @@ Eigen::Matrix2cd mistuning_harmonic(const std::vector<Eigen::Matrix2d>& deviatio
 double reference_frequency(const StructuralMatrices& mean) {
   return std::sqrt(
       std::sqrt(mean.stiffness(0, 0) / mean.mass(0, 0) * mean.stiffness(1, 1) / mean.mass(1, 1)));
+}
+
+// The coupling between blades as forces -K_c X - C_c X' (theory.md (5.13)): on each wave's own
+// block, and between the waves too when the coupling is mistuned and `mistuning` is asked for.
+void add_coupling(const RotorStructure& structure, bool mistuning, AeroelasticSystem& system) {
+  const Eigen::MatrixXcd stiffness = coupling_in_waves(structure.coupling.stiffness, system.ibpas);
+  const Eigen::MatrixXcd damping = coupling_in_waves(structure.coupling.damping, system.ibpas);
+  if (mistuning && structure.coupling_mistuned) {
+    system.stiffness_force -= stiffness;
+    system.damping_force -= damping;
+    return;
+  }
+  for (int w = 0; w < system.waves(); ++w) {
+    system.stiffness_force.block<2, 2>(2 * w, 2 * w) -= stiffness.block<2, 2>(2 * w, 2 * w);
+    system.damping_force.block<2, 2>(2 * w, 2 * w) -= damping.block<2, 2>(2 * w, 2 * w);
+  }
 }
 
 }  // namespace
@@ -60,6 +77,7 @@ AeroelasticSystem assemble(const RotorStructure& structure, const AeroStateSpace
       ++system.size;
     }
   }
+  if (structure.coupled) add_coupling(structure, mistuning, system);
   if (!mistuning || !structure.mistuned()) return system;
   std::vector<Eigen::Matrix2cd> mass_harmonics, stiffness_harmonics;
   for (int q = 0; q < blades; ++q) {

@@ -3,7 +3,8 @@
 // Per wave w (phase angle index ibpas[w]) the states are [H, A, H', A', lag states of w]:
 //   mass [H'', A''] = stiffness_force [H, A] + damping_force [H', A'] + sum_lags gain y,
 //   y' = -decay_rate y + input,  input = H' (bending lag) or A (pitching lag),
-// with mass and stiffness_force dense over the waves when the rotor is mistuned.
+// with mass and stiffness_force dense over the waves when the rotor is mistuned, and
+// damping_force too when the coupling between blades is.
 #pragma once
 
 #include <Eigen/Dense>
@@ -31,7 +32,7 @@ struct AeroelasticSystem {
   int size = 0;                      // number of states
   Eigen::MatrixXcd mass;             // 2W x 2W, structure minus added mass (with mistuning)
   Eigen::MatrixXcd stiffness_force;  // 2W x 2W, aerodynamic position gain minus stiffness
-  Eigen::MatrixXcd damping_force;    // 2W x 2W, block diagonal, aerodynamic velocity gain
+  Eigen::MatrixXcd damping_force;    // 2W x 2W, aerodynamic velocity gain minus coupling damping
   std::vector<Lag> lags;
   std::vector<double> scale;     // per state, to a common velocity (structural share)
   std::vector<bool> structural;  // per state: H, A, H', A'

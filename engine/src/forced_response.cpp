@@ -29,8 +29,9 @@ std::vector<int> waves_of(bool mistuned, int blades, int forced_wave) {
 class HarmonicSystem {
  public:
   HarmonicSystem(const std::vector<BladeProperties>& blades, const FlowConditions& flow,
-                 const RotorAeroModel& model, const EngineOrderForcing& forcing, bool coupling)
-      : structure_(blades, flow, model.blades()),
+                 const RotorAeroModel& model, const EngineOrderForcing& forcing, bool coupling,
+                 const InterbladeCoupling& interblade)
+      : structure_(blades, flow, model.blades(), interblade),
         flow_(flow),
         blades_(model.blades()),
         forced_wave_(((-forcing.engine_order) % blades_ + blades_) % blades_),
@@ -146,14 +147,15 @@ AmplitudePeak peak_of(SolvedFrequencies& solved, const ForcedResponse& sweep, in
 std::vector<BladeHarmonic> steady_response(const std::vector<BladeProperties>& blades,
                                            const FlowConditions& flow, const RotorAeroModel& model,
                                            const EngineOrderForcing& forcing, double frequency_hz,
-                                           bool coupling) {
-  return HarmonicSystem(blades, flow, model, forcing, coupling).solve(frequency_hz);
+                                           bool coupling, const InterbladeCoupling& interblade) {
+  return HarmonicSystem(blades, flow, model, forcing, coupling, interblade).solve(frequency_hz);
 }
 
 ForcedResponse forced_response(const std::vector<BladeProperties>& blades,
                                const FlowConditions& flow, const RotorAeroModel& model,
                                const EngineOrderForcing& forcing,
-                               const ForcedResponseOptions& options) {
+                               const ForcedResponseOptions& options,
+                               const InterbladeCoupling& interblade) {
   const std::vector<double>& f = options.frequencies_hz;
   if (f.empty()) throw std::invalid_argument("the sweep has no frequencies");
   for (std::size_t i = 0; i < f.size(); ++i) {
@@ -164,7 +166,7 @@ ForcedResponse forced_response(const std::vector<BladeProperties>& blades,
   if (!(options.peak_tolerance > 0.0)) {
     throw std::invalid_argument("the peak tolerance must be positive");
   }
-  const HarmonicSystem system(blades, flow, model, forcing, options.coupling);
+  const HarmonicSystem system(blades, flow, model, forcing, options.coupling, interblade);
   ForcedResponse response;
   response.frequencies_hz = f;
   response.mistuned = system.mistuned();

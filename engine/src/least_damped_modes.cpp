@@ -27,8 +27,8 @@ using Eigen::VectorXcd;
 // stiffness is mistuned.
 class ShiftInvert {
  public:
-  ShiftInvert(const AeroelasticSystem& system, Complex sigma, bool dense_mass)
-      : system_(system), sigma_(sigma), dense_mass_(dense_mass) {
+  ShiftInvert(const AeroelasticSystem& system, Complex sigma, bool dense_mass, bool dense_damping)
+      : system_(system), sigma_(sigma), dense_mass_(dense_mass), dense_damping_(dense_damping) {
     lu_.compute(detail::reduced_dynamics(system_, sigma_));
   }
 
@@ -47,8 +47,9 @@ class ShiftInvert {
     for (int w = 0; w < waves; ++w) {
       const auto block = Eigen::seqN(2 * w, 2);
       if (!dense_mass_) rhs(block) = system_.mass(block, block) * velocity(block);
-      rhs(block) -= system_.damping_force(block, block) * b_x(block);
+      if (!dense_damping_) rhs(block) -= system_.damping_force(block, block) * b_x(block);
     }
+    if (dense_damping_) rhs -= system_.damping_force * b_x;
     for (const AeroelasticSystem::Lag& lag : system_.lags) {
       const Complex constant = lag.bending ? b_x[lag.input] : Complex(0.0);
       rhs[lag.force] -= lag.gain * (constant - b[lag.state]) / (lag.decay_rate + sigma_);
@@ -72,6 +73,7 @@ class ShiftInvert {
   const AeroelasticSystem& system_;
   Complex sigma_;
   bool dense_mass_;
+  bool dense_damping_;  // mistuned coupling dampers join the waves
   Eigen::PartialPivLU<MatrixXcd> lu_;
 };
 
@@ -145,9 +147,10 @@ LeastDampedModes every_blade_mode(const AeroelasticSystem& system, const FlowCon
 
 LeastDampedModes least_damped_modes(const std::vector<BladeProperties>& blades,
                                     const FlowConditions& flow, const RotorAeroModel& model,
-                                    bool coupling, int count, int dense_limit) {
+                                    bool coupling, int count, int dense_limit,
+                                    const InterbladeCoupling& interblade) {
   const int b = model.blades();
-  const detail::RotorStructure structure(blades, flow, b);
+  const detail::RotorStructure structure(blades, flow, b, interblade);
   const AeroStateSpace aero = realise(model, coupling, b);
   std::vector<int> ibpas(b);
   for (int l = 0; l < b; ++l) ibpas[l] = l;
@@ -157,7 +160,7 @@ LeastDampedModes least_damped_modes(const std::vector<BladeProperties>& blades,
   // Just right of the imaginary axis: the less damped of two modes at the same distance in
   // frequency is the nearer, up to growth rates of 1% of the frequency.
   const Complex sigma(0.01 * frequency, frequency);
-  const ShiftInvert inverse(system, sigma, structure.mass_mistuned);
+  const ShiftInvert inverse(system, sigma, structure.mass_mistuned, structure.coupling_mistuned);
 
   // Arnoldi on (A - sigma)^-1 with classical Gram-Schmidt applied twice: (A - sigma)^-1 V_m =
   // V_m H_m + h e_m^T. A Ritz pair (theta, y) of H_m gives lambda = sigma + 1 / theta with the
@@ -221,17 +224,19 @@ LeastDampedModes least_damped_modes(const std::vector<BladeProperties>& blades,
 
 RotorStability rotor_stability(const std::vector<BladeProperties>& blades,
                                const FlowConditions& flow, const RotorAeroModel& model,
-                               bool coupling) {
+                               bool coupling, const InterbladeCoupling& interblade) {
   RotorStability result;
   const int b = model.blades();
-  result.mistuned = detail::RotorStructure(blades, flow, b).mistuned();
+  result.mistuned = detail::RotorStructure(blades, flow, b, interblade).mistuned();
   if (result.mistuned) {
-    const LeastDampedModes search = least_damped_modes(blades, flow, model, coupling);
+    const LeastDampedModes search =
+        least_damped_modes(blades, flow, model, coupling, 8, 256, interblade);
     result.least_damped = search.modes.front();
     result.modes_examined = static_cast<int>(search.modes.size());
   } else {
     double least = std::numeric_limits<double>::infinity();
-    for (const IbpaModes& wave : tuned_rotor_modes(blades.front(), flow, model, coupling)) {
+    for (const IbpaModes& wave :
+         tuned_rotor_modes(blades.front(), flow, model, coupling, interblade)) {
       const int l = static_cast<int>(std::lround(wave.ibpa * b / (2.0 * kPi))) % b;
       result.modes_examined += static_cast<int>(wave.modes.size());
       for (const AeroelasticMode& mode : wave.modes) {

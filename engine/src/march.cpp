@@ -7,6 +7,7 @@
 #include <string>
 
 #include "blade_transform.h"
+#include "coupling_waves.h"
 #include "effective_mass.h"
 #include "exponential_rk4.h"
 #include "indicial/cascade.h"
@@ -53,7 +54,8 @@ class RotorMarcher {
  public:
   RotorMarcher(const std::vector<BladeProperties>& blades, const FlowConditions& flow,
                const RotorAeroModel& model, const InitialConditions& initial,
-               const MarchOptions& options, const std::optional<EngineOrderForcing>& forcing);
+               const MarchOptions& options, const std::optional<EngineOrderForcing>& forcing,
+               const InterbladeCoupling& interblade);
 
   MarchResult run(const ProgressCallback& progress);
 
@@ -80,6 +82,8 @@ class RotorMarcher {
   void sum_history(long step);
   void derivative(double s, const VectorXcd& z, Stage stage, VectorXcd& dz, bool record);
   void subtract_stiffness_mistuning(const VectorXcd& z);
+  void wave_coupling();
+  void subtract_coupling(const VectorXcd& z);
   void internal_step(bool record_first_stage);
   void record(double s, const VectorXcd& z, const VectorXcd& dz);
   void store_inputs(long step, const VectorXcd& z);
@@ -120,6 +124,10 @@ class RotorMarcher {
   std::vector<int> lag_input_;  // per lag state: its input's index in the state z (H' or A)
   std::vector<int> lag_force_;  // per lag state: the force it adds to, index in forces_
   std::vector<double> blade_h_, blade_a_, blade_c_h_, blade_c_a_;
+  // Uniform coupling between blades: its eigenvalue per wave, [DOF] over l (stiffness, damping).
+  ArrayXcd coupling_stiffness_[2], coupling_damping_[2];
+  // Mistuned coupling: blade states [h, alpha, h', alpha'] (4 B) and coupling forces (2 B).
+  Eigen::VectorXd blade_states_, coupling_forces_;
 
   MarchResult result_;
 };
@@ -127,12 +135,13 @@ class RotorMarcher {
 RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const FlowConditions& flow,
                            const RotorAeroModel& model, const InitialConditions& initial,
                            const MarchOptions& options,
-                           const std::optional<EngineOrderForcing>& forcing)
+                           const std::optional<EngineOrderForcing>& forcing,
+                           const InterbladeCoupling& interblade)
     : options_(options),
       flow_(flow),
       blades_(model.blades()),
       nl_(blades_ / 2 + 1),
-      structure_(blades, flow, model.blades()),
+      structure_(blades, flow, model.blades(), interblade),
       transform_(blades_),
       aero_(realise(model, options.coupling, nl_)),
       lags_(detail::lag_layout(aero_)),
@@ -162,6 +171,7 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
   for (auto* v : {&forces_, &residual_, &correction_, &wave_force_}) *v = ArrayXcd::Zero(2 * nl_);
   index_lag_inputs();
   for (auto* v : {&blade_h_, &blade_a_, &blade_c_h_, &blade_c_a_}) v->assign(blades_, 0.0);
+  if (structure_.coupled) wave_coupling();
   if (direct()) {
     input_history_.assign(
         2, Eigen::MatrixXcd::Zero(nl_, static_cast<long>(options.steps) * substeps_ + 1));
@@ -261,6 +271,44 @@ void RotorMarcher::subtract_stiffness_mistuning(const VectorXcd& z) {
   residual_ -= correction_;
 }
 
+// Per wave l the eigenvalues of uniform coupling (diagonal in waves and DOFs); buffers otherwise.
+void RotorMarcher::wave_coupling() {
+  if (structure_.coupling_mistuned) {
+    blade_states_ = Eigen::VectorXd::Zero(4 * blades_);
+    coupling_forces_ = Eigen::VectorXd::Zero(2 * blades_);
+    return;
+  }
+  std::vector<int> waves(nl_);
+  for (int l = 0; l < nl_; ++l) waves[l] = l;
+  const Eigen::MatrixXcd k = detail::coupling_in_waves(structure_.coupling.stiffness, waves);
+  const Eigen::MatrixXcd c = detail::coupling_in_waves(structure_.coupling.damping, waves);
+  for (int d = 0; d < 2; ++d) {
+    coupling_stiffness_[d].resize(nl_);
+    coupling_damping_[d].resize(nl_);
+    for (int l = 0; l < nl_; ++l) {
+      coupling_stiffness_[d][l] = k(2 * l + d, 2 * l + d);
+      coupling_damping_[d][l] = c(2 * l + d, 2 * l + d);
+    }
+  }
+}
+
+// residual -= K_c x + C_c x' (theory.md (5.12)): per wave when uniform, else in blade space.
+void RotorMarcher::subtract_coupling(const VectorXcd& z) {
+  if (!structure_.coupling_mistuned) {
+    for (int d = 0; d < 2; ++d) {
+      residual_.segment(d * nl_, nl_) -=
+          coupling_stiffness_[d] * segment(z, d) + coupling_damping_[d] * segment(z, 2 + d);
+    }
+    return;
+  }
+  for (int i = 0; i < 4; ++i) transform_.inverse(z.data() + i * nl_, &blade_states_[i * blades_]);
+  coupling_forces_.noalias() = structure_.coupling.stiffness * blade_states_.head(2 * blades_);
+  coupling_forces_.noalias() += structure_.coupling.damping * blade_states_.tail(2 * blades_);
+  transform_.forward(coupling_forces_.data(), correction_.data());
+  transform_.forward(coupling_forces_.data() + blades_, correction_.data() + nl_);
+  residual_ -= correction_;
+}
+
 // dz = [H', A', effective mass^-1 (forces - stiffness), lag inputs] at engine time s.
 void RotorMarcher::derivative(double s, const VectorXcd& z, Stage stage, VectorXcd& dz,
                               bool record_sample) {
@@ -293,6 +341,7 @@ void RotorMarcher::derivative(double s, const VectorXcd& z, Stage stage, VectorX
   residual_.head(nl_) -= structure_.mean.stiffness(0, 0) * segment(z, 0);
   residual_.tail(nl_) -= structure_.mean.stiffness(1, 1) * a;
   if (structure_.stiffness_mistuned) subtract_stiffness_mistuning(z);
+  if (structure_.coupled) subtract_coupling(z);
   dz.head(2 * nl_) = z.segment(2 * nl_, 2 * nl_);
   mass_.solve(residual_.data(), dz.data() + 2 * nl_);
   if (record_sample) record(s, z, dz);
@@ -414,11 +463,12 @@ std::vector<double> MarchHistories::of_blade(const BladeSeries& series, int blad
 
 long march_internal_steps(const std::vector<BladeProperties>& blades, const FlowConditions& flow,
                           const RotorAeroModel* model, const MarchOptions& options,
-                          const std::optional<EngineOrderForcing>& forcing) {
+                          const std::optional<EngineOrderForcing>& forcing,
+                          const InterbladeCoupling& interblade) {
   validate(flow);
   double rate = 0.0;
   if (model != nullptr) {
-    rate = detail::fastest_rate(detail::RotorStructure(blades, flow, model->blades()),
+    rate = detail::fastest_rate(detail::RotorStructure(blades, flow, model->blades(), interblade),
                                 realise(*model, options.coupling, model->blades() / 2 + 1));
   }
   return static_cast<long>(options.steps) * detail::budgeted_substeps(rate, flow, options, forcing);
@@ -427,9 +477,9 @@ long march_internal_steps(const std::vector<BladeProperties>& blades, const Flow
 MarchResult march(const std::vector<BladeProperties>& blades, const FlowConditions& flow,
                   const RotorAeroModel& model, const InitialConditions& initial,
                   const MarchOptions& options, const std::optional<EngineOrderForcing>& forcing,
-                  const ProgressCallback& progress) {
+                  const ProgressCallback& progress, const InterbladeCoupling& interblade) {
   validate(options);
-  RotorMarcher marcher(blades, flow, model, initial, options, forcing);
+  RotorMarcher marcher(blades, flow, model, initial, options, forcing, interblade);
   return marcher.run(progress);
 }
 

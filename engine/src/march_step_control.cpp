@@ -19,10 +19,27 @@ double spectral_radius(const Eigen::Matrix2cd& m) {
   return std::max(std::abs(0.5 * (trace + root)), std::abs(0.5 * (trace - root)));
 }
 
+// Per DOF (0 bending, 1 torsion) a bound on the eigenvalues of a coupling matrix over
+// [H_0.., A_0..]: its largest absolute row sum over that DOF's rows (Gershgorin).
+Eigen::Matrix2d coupling_bound(const Eigen::MatrixXd& coupling) {
+  const Eigen::Index blades = coupling.rows() / 2;
+  const Eigen::VectorXd rows = coupling.cwiseAbs().rowwise().sum();
+  Eigen::Matrix2d bound = Eigen::Matrix2d::Zero();
+  for (int d = 0; d < 2; ++d) bound(d, d) = rows.segment(d * blades, blades).maxCoeff();
+  return bound;
+}
+
 }  // namespace
 
 double fastest_rate(const RotorStructure& structure, const AeroStateSpace& aero) {
   double fastest = 0.0;
+  // The coupling between blades stiffens and damps every wave by at most these bounds.
+  Eigen::Matrix2cd coupling_stiffness = Eigen::Matrix2cd::Zero();
+  Eigen::Matrix2cd coupling_damping = Eigen::Matrix2cd::Zero();
+  if (structure.coupled) {
+    coupling_stiffness = coupling_bound(structure.coupling.stiffness).cast<Complex>();
+    coupling_damping = coupling_bound(structure.coupling.damping).cast<Complex>();
+  }
   for (int l = 0; l < aero.ibpa_count; ++l) {
     Eigen::Matrix2cd steady_position = aero.position_gain[l];
     Eigen::Matrix2cd steady_velocity = aero.velocity_gain[l];
@@ -33,11 +50,11 @@ double fastest_rate(const RotorStructure& structure, const AeroStateSpace& aero)
     }
     for (const StructuralMatrices& blade : structure.blades) {
       const Eigen::Matrix2cd inverse = (blade.mass.cast<Complex>() - aero.added_mass[l]).inverse();
-      const Eigen::Matrix2cd stiffness = blade.stiffness.cast<Complex>();
+      const Eigen::Matrix2cd stiffness = blade.stiffness.cast<Complex>() + coupling_stiffness;
       for (bool steady : {false, true}) {
         const auto& position = steady ? steady_position : aero.position_gain[l];
         const auto& velocity = steady ? steady_velocity : aero.velocity_gain[l];
-        const double rate = spectral_radius(inverse * velocity) +
+        const double rate = spectral_radius(inverse * (velocity - coupling_damping)) +
                             std::sqrt(spectral_radius(inverse * (stiffness - position)));
         fastest = std::max(fastest, rate);
       }

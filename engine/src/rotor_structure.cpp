@@ -8,7 +8,8 @@
 namespace indicial::detail {
 
 RotorStructure::RotorStructure(const std::vector<BladeProperties>& properties,
-                               const FlowConditions& flow, int phase_angles) {
+                               const FlowConditions& flow, int phase_angles,
+                               const InterbladeCoupling& interblade) {
   validate(flow);
   if (properties.empty()) throw std::invalid_argument("the rotor has no blades");
   if (static_cast<int>(properties.size()) != phase_angles) {
@@ -42,6 +43,11 @@ RotorStructure::RotorStructure(const std::vector<BladeProperties>& properties,
   if (!stiffness_mistuned) {
     mean.stiffness = blades[0].stiffness;
     for (auto& deviation : stiffness_deviation) deviation.setZero();
+  }
+  if (!interblade.none()) {
+    coupling = engine_coupling(interblade, phase_angles, flow);
+    coupled = true;
+    coupling_mistuned = !coupling.uniform;
   }
 }
 

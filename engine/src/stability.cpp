@@ -91,9 +91,13 @@ VectorXcd initial_state(const AeroelasticSystem& system, const AeroStateSpace& a
 }  // namespace
 
 std::vector<IbpaModes> tuned_rotor_modes(const BladeProperties& blade, const FlowConditions& flow,
-                                         const RotorAeroModel& model, bool coupling) {
+                                         const RotorAeroModel& model, bool coupling,
+                                         const InterbladeCoupling& interblade) {
   const detail::RotorStructure structure(std::vector<BladeProperties>(model.blades(), blade), flow,
-                                         model.blades());
+                                         model.blades(), interblade);
+  if (structure.coupling_mistuned) {
+    throw std::invalid_argument("a tuned rotor's coupling between blades must be uniform");
+  }
   const AeroStateSpace aero = realise(model, coupling, model.blades());
   std::vector<IbpaModes> result;
   for (int l = 0; l < model.blades(); ++l) {
@@ -105,8 +109,8 @@ std::vector<IbpaModes> tuned_rotor_modes(const BladeProperties& blade, const Flo
 
 std::vector<AeroelasticMode> rotor_modes(const std::vector<BladeProperties>& blades,
                                          const FlowConditions& flow, const RotorAeroModel& model,
-                                         bool coupling) {
-  const detail::RotorStructure structure(blades, flow, model.blades());
+                                         bool coupling, const InterbladeCoupling& interblade) {
+  const detail::RotorStructure structure(blades, flow, model.blades(), interblade);
   const AeroStateSpace aero = realise(model, coupling, model.blades());
   return structural_modes(solve(assemble(structure, aero, all_ibpas(model.blades()))), flow);
 }
@@ -114,9 +118,10 @@ std::vector<AeroelasticMode> rotor_modes(const std::vector<BladeProperties>& bla
 std::vector<BladeDecayTimes> eigen_decay_times(const std::vector<BladeProperties>& blades,
                                                const FlowConditions& flow,
                                                const RotorAeroModel& model,
-                                               const InitialConditions& initial, bool coupling) {
+                                               const InitialConditions& initial, bool coupling,
+                                               const InterbladeCoupling& interblade) {
   const int b = model.blades();
-  const detail::RotorStructure structure(blades, flow, b);
+  const detail::RotorStructure structure(blades, flow, b, interblade);
   const AeroStateSpace aero = realise(model, coupling, b);
   std::vector<std::vector<int>> groups;
   if (structure.mistuned()) {

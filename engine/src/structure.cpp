@@ -48,14 +48,20 @@ InVacuumFrequencies in_vacuum_frequencies(const BladeProperties& blade) {
 }
 
 StructuralMatrices engine_matrices(const BladeProperties& blade, const FlowConditions& flow) {
-  const double rho = flow.density, u = flow.velocity, c = flow.chord;
+  const double rho = flow.density, c = flow.chord;
   const double static_moment = blade.mass * blade.cg_offset / (rho * c * c * c);
   StructuralMatrices matrices;
   matrices.mass << blade.mass / (rho * c * c), static_moment, static_moment,
       inertia_about_elastic_axis(blade) / (rho * c * c * c * c);
-  matrices.stiffness << blade.bending_stiffness / (rho * u * u), 0.0, 0.0,
-      blade.torsion_stiffness / (rho * u * u * c * c);
+  matrices.stiffness << engine_stiffness(blade.bending_stiffness, 0, 0, flow), 0.0, 0.0,
+      engine_stiffness(blade.torsion_stiffness, 1, 1, flow);
   return matrices;
+}
+
+double engine_stiffness(double stiffness, int row, int column, const FlowConditions& flow) {
+  double scale = flow.density * flow.velocity * flow.velocity;
+  for (int power = 0; power < row + column; ++power) scale *= flow.chord;
+  return stiffness / scale;
 }
 
 }  // namespace indicial

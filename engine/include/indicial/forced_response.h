@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "indicial/aero_model.h"
+#include "indicial/interblade_coupling.h"
 #include "indicial/march.h"
 #include "indicial/structure.h"
 
@@ -64,13 +65,15 @@ struct ForcedResponse {
 std::vector<BladeHarmonic> steady_response(const std::vector<BladeProperties>& blades,
                                            const FlowConditions& flow, const RotorAeroModel& model,
                                            const EngineOrderForcing& forcing, double frequency_hz,
-                                           bool coupling = true);
+                                           bool coupling = true,
+                                           const InterbladeCoupling& interblade = {});
 
 // The sweep of `options` with every blade's peaks (forcing.frequency_hz is ignored).
 ForcedResponse forced_response(const std::vector<BladeProperties>& blades,
                                const FlowConditions& flow, const RotorAeroModel& model,
                                const EngineOrderForcing& forcing,
-                               const ForcedResponseOptions& options);
+                               const ForcedResponseOptions& options,
+                               const InterbladeCoupling& interblade = {});
 
 // Mistuned amplitude magnification: the largest peak over the blades of the mistuned rotor over
 // the largest of the tuned rotor, per DOF (0 when the tuned rotor's peak is 0).

@@ -6,6 +6,8 @@
 //   (M_mean - A_l) X_l'' + FFT_l(dM x'') = F_l(X_l, X_l', y_l) + E_l - K_mean X_l - FFT_l(dK x),
 // with A_l the aerodynamic added mass, F_l the quasi-steady and lag forces, E_l the external
 // forcing and dK, dM each blade's deviation from the mean stiffness and mass (mistuning). The
+// coupling between blades (interblade_coupling.h) adds -K_c x - C_c x': per wave its circulant
+// eigenvalues when uniform, in blade space through the transforms when mistuned. The
 // effective mass on the left is constant: it is inverted once (per IBPA when the blade masses
 // are equal, as one dense operator otherwise), so mass mistuning of any size is exact.
 //
@@ -34,6 +36,7 @@
 #include <vector>
 
 #include "indicial/aero_model.h"
+#include "indicial/interblade_coupling.h"
 #include "indicial/structure.h"
 
 namespace indicial {
@@ -111,7 +114,8 @@ using ProgressCallback = std::function<bool(double progress)>;
 // InputError naming "time/steps" or "time/end" when over options.max_internal_steps.
 long march_internal_steps(const std::vector<BladeProperties>& blades, const FlowConditions& flow,
                           const RotorAeroModel* model, const MarchOptions& options,
-                          const std::optional<EngineOrderForcing>& forcing = std::nullopt);
+                          const std::optional<EngineOrderForcing>& forcing = std::nullopt,
+                          const InterbladeCoupling& interblade = {});
 
 // Throws std::invalid_argument for inconsistent input (sizes, non-positive properties, fits), and
 // InputError naming the field to blame when the march would exceed max_internal_steps or a
@@ -120,6 +124,7 @@ MarchResult march(const std::vector<BladeProperties>& blades, const FlowConditio
                   const RotorAeroModel& model, const InitialConditions& initial,
                   const MarchOptions& options,
                   const std::optional<EngineOrderForcing>& forcing = std::nullopt,
-                  const ProgressCallback& progress = nullptr);
+                  const ProgressCallback& progress = nullptr,
+                  const InterbladeCoupling& interblade = {});
 
 }  // namespace indicial

@@ -10,12 +10,16 @@
 // (two DOF, both signs of frequency): the 4 B eigenvalues of largest share are the structural
 // ones, the others are the nearly real roots of the shed-wake lag states. The functions below
 // list the structural modes of positive frequency, sorted by frequency.
+//
+// Each takes the structural coupling between blades last (none by default): uniform coupling
+// keeps a tuned rotor's waves apart, mistuned coupling is solved as a mistuned rotor.
 #pragma once
 
 #include <optional>
 #include <vector>
 
 #include "indicial/aero_model.h"
+#include "indicial/interblade_coupling.h"
 #include "indicial/march.h"
 #include "indicial/structure.h"
 
@@ -34,15 +38,18 @@ struct IbpaModes {
   std::vector<AeroelasticMode> modes;
 };
 
-// A tuned rotor: one small system per interblade phase angle l = 0..B-1.
+// A tuned rotor: one small system per interblade phase angle l = 0..B-1 (the coupling between
+// blades must be uniform, std::invalid_argument otherwise).
 std::vector<IbpaModes> tuned_rotor_modes(const BladeProperties& blade, const FlowConditions& flow,
-                                         const RotorAeroModel& model, bool coupling = true);
+                                         const RotorAeroModel& model, bool coupling = true,
+                                         const InterbladeCoupling& interblade = {});
 
 // The whole rotor, every blade with its own properties (one dense system of all phase angles,
 // size B (4 + lag states per IBPA); cost O(size^3)).
 std::vector<AeroelasticMode> rotor_modes(const std::vector<BladeProperties>& blades,
                                          const FlowConditions& flow, const RotorAeroModel& model,
-                                         bool coupling = true);
+                                         bool coupling = true,
+                                         const InterbladeCoupling& interblade = {});
 
 // Per blade and DOF the decay time of the structural mode that dominates its response to the
 // given start (theory.md (5.10) start of motion: the initial state projected on the eigenvectors;
@@ -55,7 +62,8 @@ std::vector<BladeDecayTimes> eigen_decay_times(const std::vector<BladeProperties
                                                const FlowConditions& flow,
                                                const RotorAeroModel& model,
                                                const InitialConditions& initial,
-                                               bool coupling = true);
+                                               bool coupling = true,
+                                               const InterbladeCoupling& interblade = {});
 
 // A structural mode of the whole rotor and where it lives. Shares are of |h|^2 + |alpha|^2 with h
 // in chords (the mode's blade motion), each list summing to 1.
@@ -80,7 +88,8 @@ struct LeastDampedModes {
 };
 LeastDampedModes least_damped_modes(const std::vector<BladeProperties>& blades,
                                     const FlowConditions& flow, const RotorAeroModel& model,
-                                    bool coupling = true, int count = 8, int dense_limit = 256);
+                                    bool coupling = true, int count = 8, int dense_limit = 256,
+                                    const InterbladeCoupling& interblade = {});
 
 // The stability verdict of a rotor: the least-damped structural mode of the whole rotor (per
 // IBPA for a tuned rotor, least_damped_modes for a mistuned one) and whether every mode decays.
@@ -92,6 +101,6 @@ struct RotorStability {
 };
 RotorStability rotor_stability(const std::vector<BladeProperties>& blades,
                                const FlowConditions& flow, const RotorAeroModel& model,
-                               bool coupling = true);
+                               bool coupling = true, const InterbladeCoupling& interblade = {});
 
 }  // namespace indicial

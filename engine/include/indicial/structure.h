@@ -47,4 +47,8 @@ struct StructuralMatrices {
 };
 StructuralMatrices engine_matrices(const BladeProperties& blade, const FlowConditions& flow);
 
+// A stiffness [SI] between the DOFs `row` and `column` (0 bending, 1 torsion) in engine units:
+// stiffness / (rho U^2 c^(row + column)), the scaling of engine_matrices.
+double engine_stiffness(double stiffness, int row, int column, const FlowConditions& flow);
+
 }  // namespace indicial
