@@ -27,7 +27,7 @@ double reference_frequency(const StructuralMatrices& mean) {
       std::sqrt(mean.stiffness(0, 0) / mean.mass(0, 0) * mean.stiffness(1, 1) / mean.mass(1, 1)));
 }
 
-// The coupling between blades as forces -K_c X - C_c X' (theory.md (5.13)): on each wave's own
+// The coupling between blades as forces -K_c X - C_c X' (theory.md (5.19)): on each wave's own
 // block, and between the waves too when the coupling is mistuned and `mistuning` is asked for.
 void add_coupling(const RotorStructure& structure, bool mistuning, AeroelasticSystem& system) {
   const Eigen::MatrixXcd stiffness = coupling_in_waves(structure.coupling.stiffness, system.ibpas);

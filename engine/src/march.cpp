@@ -292,7 +292,8 @@ void RotorMarcher::wave_coupling() {
   }
 }
 
-// residual -= K_c x + C_c x' (theory.md (5.12)): per wave when uniform, else in blade space.
+// residual -= K_c x + C_c x' (theory.md (5.17), (5.20)): per wave when uniform, else in blade
+// space.
 void RotorMarcher::subtract_coupling(const VectorXcd& z) {
   if (!structure_.coupling_mistuned) {
     for (int d = 0; d < 2; ++d) {

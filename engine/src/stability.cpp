@@ -95,9 +95,6 @@ std::vector<IbpaModes> tuned_rotor_modes(const BladeProperties& blade, const Flo
                                          const InterbladeCoupling& interblade) {
   const detail::RotorStructure structure(std::vector<BladeProperties>(model.blades(), blade), flow,
                                          model.blades(), interblade);
-  if (structure.coupling_mistuned) {
-    throw std::invalid_argument("a tuned rotor's coupling between blades must be uniform");
-  }
   const AeroStateSpace aero = realise(model, coupling, model.blades());
   std::vector<IbpaModes> result;
   for (int l = 0; l < model.blades(); ++l) {

@@ -89,7 +89,7 @@ std::vector<BladeDecayTimes> eigen_decay(const JobRequest& job, const MarchHisto
                                          const RotorStability& stability) {
   if (!stability.mistuned) {
     return eigen_decay_times(job.structure, job.flow, job.rotor.aerodynamics, job.initial,
-                             job.settings.coupling);
+                             job.settings.coupling, job.interblade);
   }
   const double largest_h = result.h.size() ? result.h.cwiseAbs().maxCoeff() / job.flow.chord : 0.0;
   const double largest_alpha = result.alpha.size() ? result.alpha.cwiseAbs().maxCoeff() : 0.0;
@@ -105,8 +105,8 @@ std::vector<BladeDecayTimes> eigen_decay(const JobRequest& job, const MarchHisto
 }  // namespace
 
 DampingReport damping_report(const JobRequest& job, const MarchHistories& result) {
-  const RotorStability stability =
-      rotor_stability(job.structure, job.flow, job.rotor.aerodynamics, job.settings.coupling);
+  const RotorStability stability = rotor_stability(job.structure, job.flow, job.rotor.aerodynamics,
+                                                   job.settings.coupling, job.interblade);
   const FrequencyDomainDecay bending = frequency_domain_decay(job, SingleDof::bending);
   const FrequencyDomainDecay torsion = frequency_domain_decay(job, SingleDof::torsion);
   const std::vector<BladeDecayTimes> eigen = eigen_decay(job, result, stability);

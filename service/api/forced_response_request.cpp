@@ -93,7 +93,7 @@ ForcedResponseRequest read_forced_response_request(const nlohmann::json& body,
                                                    const Limits& limits) {
   const ObjectReader request(body, "",
                              {"cascade", "blades", "fit", "fit_id", "flow", "structure",
-                              "mistuning", "aero", "options", "forcing", "frequency"});
+                              "mistuning", "coupling", "aero", "options", "forcing", "frequency"});
   const int blades = request.integer("blades", 1, limits.max_blades);
   ForcedResponseRequest parsed;
   require_all(
@@ -101,7 +101,10 @@ ForcedResponseRequest read_forced_response_request(const nlohmann::json& body,
        [&] {
          parsed.nominal = read_structure(request);
          parsed.structure = read_blade_properties(request, blades);
-         require(!is_mistuned(parsed.structure) || blades <= kMaxMistunedForcedBlades, "/blades",
+         parsed.interblade = read_interblade_coupling(request, blades);
+         const bool whole_rotor =
+             is_mistuned(parsed.structure) || couples_waves(parsed.interblade, blades);
+         require(!whole_rotor || blades <= kMaxMistunedForcedBlades, "/blades",
                  "the mistuned rotor's forced response is limited to " +
                      std::to_string(kMaxMistunedForcedBlades) + " blades");
        },
@@ -127,13 +130,14 @@ nlohmann::json forced_response_response(const ForcedResponseRequest& request,
   options.frequencies_hz = request.frequencies_hz;
   options.coupling = request.coupling;
   const RotorAeroModel& model = rotor.aerodynamics;
-  const ForcedResponse response =
-      forced_response(request.structure, request.flow, model, request.forcing, options);
+  const ForcedResponse response = forced_response(request.structure, request.flow, model,
+                                                  request.forcing, options, request.interblade);
   const bool mistuned = is_mistuned(request.structure);
   const std::vector<BladeProperties> tuned_blades(request.structure.size(), request.nominal);
   std::optional<ForcedResponse> nominal_rotor;  // the tuned rotor when it is not the one solved
   if (tuned_blades != request.structure) {
-    nominal_rotor = forced_response(tuned_blades, request.flow, model, request.forcing, options);
+    nominal_rotor = forced_response(tuned_blades, request.flow, model, request.forcing, options,
+                                    request.interblade);
   }
   const ForcedResponse& tuned = nominal_rotor ? *nominal_rotor : response;
   nlohmann::json magnification = nullptr;
@@ -143,7 +147,7 @@ nlohmann::json forced_response_response(const ForcedResponseRequest& request,
         {"h", m.h}, {"alpha", m.alpha}, {"h_blade", m.h_blade}, {"alpha_blade", m.alpha_blade}};
   }
   const RotorStability stability =
-      rotor_stability(request.structure, request.flow, model, request.coupling);
+      rotor_stability(request.structure, request.flow, model, request.coupling, request.interblade);
   nlohmann::json blades = nlohmann::json::array();
   for (int n = 0; n < static_cast<int>(request.structure.size()); ++n) {
     blades.push_back(blade_json(response, n));

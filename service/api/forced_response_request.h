@@ -25,6 +25,7 @@ struct ForcedResponseRequest {
   BladeProperties nominal;                 // "structure": the tuned rotor's blade
   std::vector<BladeProperties> structure;  // per blade, mistuning applied
   bool coupling = true;                    // aero.coupling
+  InterbladeCoupling interblade;           // "coupling": structural coupling between blades
   EngineOrderForcing forcing;              // frequency_hz unused
   std::vector<double> frequencies_hz;      // the sweep, ascending
 };

@@ -14,7 +14,7 @@ namespace {
 ObjectReader job_reader(const nlohmann::json& body) {
   return ObjectReader(body, "",
                       {"cascade", "blades", "fit", "fit_id", "flow", "structure", "mistuning",
-                       "initial", "time", "aero", "output", "forcing", "options"});
+                       "coupling", "initial", "time", "aero", "output", "forcing", "options"});
 }
 
 // initial[key]: exactly B numbers, scaled (degrees to radians); missing means zeros.
@@ -106,12 +106,13 @@ void check_march_cost(const MarchShape& shape, const Limits& limits) {
 // The rotor within the nondimensional envelope and its march within the internal-step budget,
 // as far as it is known before the fit: exactly for a stored fit, else from the forcing alone.
 void check_march_budget(const MarchShape& shape, const std::vector<BladeProperties>& blades,
-                        const FlowConditions& flow,
+                        const InterbladeCoupling& interblade, const FlowConditions& flow,
                         const std::optional<EngineOrderForcing>& forcing,
                         const std::optional<RotorAeroModel>& model) {
   check_nondimensional(blades, flow);
   answering_input_errors([&] {
-    march_internal_steps(blades, flow, model ? &*model : nullptr, shape.settings, forcing);
+    march_internal_steps(blades, flow, model ? &*model : nullptr, shape.settings, forcing,
+                         interblade);
   });
 }
 
@@ -146,17 +147,19 @@ JobRequest read_job_request(const nlohmann::json& body, const Limits& limits, St
   job.settings = shape.settings;
   job.flow = read_flow(request);
   job.structure = read_blade_properties(request, shape.blades);
+  job.interblade = read_interblade_coupling(request, shape.blades);
   job.initial = read_initial_conditions(request, shape.blades);
   job.forcing = read_forcing(request);
   job.rotor = read_rotor_request(request, limits, store);
-  check_march_budget(shape, job.structure, job.flow, job.forcing, job.rotor.aerodynamics);
+  check_march_budget(shape, job.structure, job.interblade, job.flow, job.forcing,
+                     job.rotor.aerodynamics);
   return job;
 }
 
 std::optional<nlohmann::json> march_document(const JobRequest& job,
                                              const ProgressCallback& progress) {
   const MarchResult result = march(job.structure, job.flow, job.rotor.aerodynamics, job.initial,
-                                   job.settings, job.forcing, progress);
+                                   job.settings, job.forcing, progress, job.interblade);
   if (result.summary.cancelled) return std::nullopt;
   const MarchHistories& histories = result.histories;
   nlohmann::json blades = nlohmann::json::array();
@@ -188,6 +191,7 @@ void check_job_request(const nlohmann::json& body, const Limits& limits, const S
   std::optional<MarchShape> shape;
   std::optional<FlowConditions> flow;
   std::vector<BladeProperties> structure;
+  InterbladeCoupling interblade;
   std::optional<EngineOrderForcing> forcing;
   std::optional<RotorAeroModel> model;
   require_all({[&] {
@@ -195,11 +199,14 @@ void check_job_request(const nlohmann::json& body, const Limits& limits, const S
                  check_march_cost(*shape, limits);
                },
                [&] { flow = read_flow(request); },
-               [&] { structure = read_blade_properties(request, blades); },
+               [&] {
+                 structure = read_blade_properties(request, blades);
+                 interblade = read_interblade_coupling(request, blades);
+               },
                [&] { read_initial_conditions(request, blades); },
                [&] { forcing = read_forcing(request); },
                [&] { model = check_rotor_source(read_rotor_source(request, limits), store); }});
-  check_march_budget(*shape, structure, *flow, forcing, model);
+  check_march_budget(*shape, structure, interblade, *flow, forcing, model);
 }
 
 std::optional<nlohmann::json> job_result_document(const nlohmann::json& body, const Limits& limits,

@@ -14,6 +14,7 @@ struct JobRequest {
   RotorRequest rotor;
   FlowConditions flow;
   std::vector<BladeProperties> structure;  // per blade, mistuning applied
+  InterbladeCoupling interblade;           // "coupling": structural coupling between blades
   InitialConditions initial;               // SI, radians
   MarchOptions settings;
   std::optional<EngineOrderForcing> forcing;

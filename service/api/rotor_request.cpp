@@ -3,6 +3,7 @@
 #include "fit_service.h"
 #include "indicial/input_error.h"
 #include "indicial/nondimensional_range.h"
+#include "input_errors.h"
 #include "store.h"
 
 namespace indicial::service {
@@ -59,6 +60,47 @@ std::vector<BladeProperties> read_blade_properties(const ObjectReader& request, 
     read_structure_fields(entry, properties[blade], false);
   }
   return properties;
+}
+
+InterbladeCoupling read_interblade_coupling(const ObjectReader& request, int blades) {
+  InterbladeCoupling coupling;
+  if (!request.has("coupling")) return coupling;
+  const ObjectReader object =
+      request.object("coupling", {"bending_stiffness", "torsion_stiffness", "bending_damping",
+                                  "torsion_damping", "stiffness_matrix"});
+  const auto per_interface = [&](const char* key, std::vector<double>& values) {
+    if (!object.has(key)) return;
+    values =
+        object.at(key).is_number() ? std::vector<double>{object.number(key)} : object.numbers(key);
+    require(!values.empty(), object.pointer_to(key), "needs at least one value");
+  };
+  per_interface("bending_stiffness", coupling.bending_stiffness);
+  per_interface("torsion_stiffness", coupling.torsion_stiffness);
+  per_interface("bending_damping", coupling.bending_damping);
+  per_interface("torsion_damping", coupling.torsion_damping);
+  if (object.has("stiffness_matrix")) {
+    const nlohmann::json& rows = object.at("stiffness_matrix");
+    const std::string pointer = object.pointer_to("stiffness_matrix");
+    const auto size = static_cast<Eigen::Index>(2 * blades);
+    require(rows.is_array() && rows.size() == static_cast<std::size_t>(size), pointer,
+            "must be an array of 2B = " + std::to_string(size) + " rows");
+    coupling.stiffness_matrix.resize(size, size);
+    for (Eigen::Index r = 0; r < size; ++r) {
+      const std::string row_pointer = pointer + "/" + std::to_string(r);
+      require(rows[r].is_array() && rows[r].size() == static_cast<std::size_t>(size), row_pointer,
+              "must be an array of 2B = " + std::to_string(size) + " numbers");
+      for (Eigen::Index c = 0; c < size; ++c) {
+        coupling.stiffness_matrix(r, c) =
+            finite_number(rows[r][c], row_pointer + "/" + std::to_string(c));
+      }
+    }
+  }
+  answering_input_errors([&] { blade_space_coupling(coupling, blades); });
+  return coupling;
+}
+
+bool couples_waves(const InterbladeCoupling& coupling, int blades) {
+  return !coupling.none() && !blade_space_coupling(coupling, blades).uniform;
 }
 
 bool read_aero_coupling(const ObjectReader& request) {

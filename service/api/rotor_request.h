@@ -10,6 +10,7 @@
 #include "cascade_request.h"
 #include "fit_request.h"
 #include "indicial/aero_model.h"
+#include "indicial/interblade_coupling.h"
 #include "indicial/structure.h"
 #include "json_reader.h"
 
@@ -57,6 +58,16 @@ BladeProperties read_structure(const ObjectReader& request);
 
 // request["structure"] for every blade, overridden per blade by request["mistuning"].
 std::vector<BladeProperties> read_blade_properties(const ObjectReader& request, int blades);
+
+// request["coupling"]: the structural coupling between neighbouring blades, checked for a rotor
+// of `blades` blades (none when absent): bending_stiffness, torsion_stiffness, bending_damping,
+// torsion_damping, each a number (every interface) or one per interface, or a stiffness_matrix
+// (2B rows of 2B numbers) instead of the two stiffnesses. 422 at the field to blame.
+InterbladeCoupling read_interblade_coupling(const ObjectReader& request, int blades);
+
+// True when the coupling ties the traveling waves together (it differs between interfaces or is
+// a general matrix): the rotor is then solved whole, like a mistuned one.
+bool couples_waves(const InterbladeCoupling& coupling, int blades);
 
 // request["aero"]["coupling"]: whether lift and moment couple bending and torsion (default true).
 bool read_aero_coupling(const ObjectReader& request);

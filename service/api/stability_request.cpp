@@ -23,16 +23,19 @@ nlohmann::json modes_json(const std::vector<AeroelasticMode>& modes, bool& stabl
 }  // namespace
 
 StabilityRequest read_stability_request(const nlohmann::json& body, const Limits& limits) {
-  const ObjectReader request(
-      body, "",
-      {"cascade", "blades", "fit", "fit_id", "flow", "structure", "mistuning", "aero", "options"});
+  const ObjectReader request(body, "",
+                             {"cascade", "blades", "fit", "fit_id", "flow", "structure",
+                              "mistuning", "coupling", "aero", "options"});
   const int blades = request.integer("blades", 1, limits.max_blades);
   StabilityRequest parsed;
   require_all({[&] { parsed.flow = read_flow(request); },
                [&] {
                  parsed.structure = read_blade_properties(request, blades);
-                 require(!is_mistuned(parsed.structure) || blades <= 128, "/blades",
-                         "the mistuned rotor's eigen-analysis is limited to 128 blades");
+                 parsed.interblade = read_interblade_coupling(request, blades);
+                 require(
+                     !(is_mistuned(parsed.structure) || couples_waves(parsed.interblade, blades)) ||
+                         blades <= 128,
+                     "/blades", "the mistuned rotor's eigen-analysis is limited to 128 blades");
                },
                [&] { parsed.coupling = read_aero_coupling(request); },
                [&] { parsed.rotor = read_rotor_source(request, limits); }});
@@ -43,15 +46,17 @@ StabilityRequest read_stability_request(const nlohmann::json& body, const Limits
 nlohmann::json stability_response(const StabilityRequest& request, const RotorRequest& rotor) {
   bool stable = true;
   nlohmann::json tuned = nlohmann::json::array();
-  for (const IbpaModes& wave : tuned_rotor_modes(request.structure.front(), request.flow,
-                                                 rotor.aerodynamics, request.coupling)) {
+  for (const IbpaModes& wave :
+       tuned_rotor_modes(request.structure.front(), request.flow, rotor.aerodynamics,
+                         request.coupling, request.interblade)) {
     tuned.push_back({{"ibpa_deg", degrees(wave.ibpa)}, {"modes", modes_json(wave.modes, stable)}});
   }
   nlohmann::json full = nullptr;
-  if (is_mistuned(request.structure)) {
+  const int blades = static_cast<int>(request.structure.size());
+  if (is_mistuned(request.structure) || couples_waves(request.interblade, blades)) {
     bool full_stable = true;
     full = {{"modes", modes_json(rotor_modes(request.structure, request.flow, rotor.aerodynamics,
-                                             request.coupling),
+                                             request.coupling, request.interblade),
                                  full_stable)}};
     stable = full_stable;
   }

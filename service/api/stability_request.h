@@ -17,13 +17,15 @@ struct StabilityRequest {
   FlowConditions flow;
   std::vector<BladeProperties> structure;  // per blade, mistuning applied
   bool coupling = true;                    // aero.coupling: lift and moment couple h and alpha
+  InterbladeCoupling interblade;           // "coupling": structural coupling between blades
 };
 
 // Reads and checks the request, listing every violation; reads no store, computes nothing.
 StabilityRequest read_stability_request(const nlohmann::json& body, const Limits& limits);
 
-// Eigenvalues per IBPA of the tuned rotor (the "structure" blade) and, when "mistuning" makes
-// the blades differ, of the whole rotor.
+// Eigenvalues per IBPA of the tuned rotor (the "structure" blade, with the coupling averaged over
+// the rotor) and, when "mistuning" makes the blades differ or the coupling differs between
+// interfaces, of the whole rotor.
 nlohmann::json stability_response(const StabilityRequest& request, const RotorRequest& rotor);
 
 // The response document of a request document: read, resolve the rotor, analyse.

@@ -221,6 +221,50 @@ TEST_CASE("the tuned steady amplitude is the late-time amplitude of a long march
   }
 }
 
+TEST_CASE(
+    "with mistuned coupling between blades the steady amplitude is the late-time amplitude of a "
+    "long march",
+    "[forced][coupling]") {
+  const int b = 4;
+  const RotorAeroModel model = rotor_model(b, synthetic_model);
+  std::vector<BladeProperties> blades = mistuned(b, 0.05);
+  for (BladeProperties& blade : blades) blade.torsion_stiffness *= 4.0;
+  InterbladeCoupling shroud;
+  shroud.bending_stiffness = {4e4, 6e4, 5e4, 3e4};
+  shroud.torsion_stiffness = {20.0, 10.0, 30.0, 15.0};
+  shroud.bending_damping = {5.0};
+  const LeastDampedModes modes =
+      least_damped_modes(blades, reference_flow(), model, true, 8, 256, shroud);
+  REQUIRE(modes.modes.front().mode.decay_time);
+  const double slowest = *modes.modes.front().mode.decay_time;
+  const EngineOrderForcing forcing{1, 104.0, 60.0, 0.2};
+  const double period = 1.0 / forcing.frequency_hz;
+  MarchOptions settings;
+  settings.end_time = std::ceil(16.0 * slowest / period) * period;
+  settings.steps = static_cast<int>(std::lround(settings.end_time / period)) * 64;
+  const MarchHistories record =
+      march(blades, reference_flow(), model, {}, settings, forcing, nullptr, shroud).histories;
+  const auto steady =
+      steady_response(blades, reference_flow(), model, forcing, 104.0, true, shroud);
+  const auto uncoupled = steady_response(blades, reference_flow(), model, forcing, 104.0);
+  const double start = settings.end_time - 5.0 * period, w = 2 * kPi * forcing.frequency_hz;
+  double h_error = 0.0, alpha_error = 0.0, coupling_effect = 0.0;
+  for (int n = 0; n < b; ++n) {
+    const Complex h = fitted_harmonic(record.t, MarchHistories::of_blade(record.h, n), w, start);
+    const Complex alpha =
+        fitted_harmonic(record.t, MarchHistories::of_blade(record.alpha, n), w, start);
+    h_error = std::max(h_error, std::abs(h - steady[n].h) / std::abs(steady[n].h));
+    alpha_error =
+        std::max(alpha_error, std::abs(alpha - steady[n].alpha) / std::abs(steady[n].alpha));
+    coupling_effect =
+        std::max(coupling_effect, std::abs(uncoupled[n].h - steady[n].h) / std::abs(steady[n].h));
+  }
+  INFO("slowest decay " << slowest << " s, march " << settings.end_time << " s");
+  CHECK(h_error < 1e-5);
+  CHECK(alpha_error < 1e-5);
+  CHECK(coupling_effect > 1e-2);  // the coupling changes the response
+}
+
 TEST_CASE("the mistuned all-wave solve equals a dense blade-space solve", "[forced]") {
   const int b = 5;
   const RotorAeroModel model = rotor_model(b, synthetic_model);

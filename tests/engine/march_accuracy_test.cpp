@@ -1,6 +1,6 @@
 // Accuracy of the march and of prescribed-motion forces at every step the user can ask for: a
 // coarse step against a 10x finer one, mass mistuning against an exact propagation of the same
-// linear model (matrix exponential of the state-space system assembled here), independence of
+// linear model (matrix exponential of the state-space system of linear_rotor.h), independence of
 // the output decimation, and bounded, finite results.
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
@@ -11,6 +11,7 @@
 #include "indicial/input_error.h"
 #include "indicial/march.h"
 #include "indicial/prescribed_motion.h"
+#include "linear_rotor.h"
 
 using namespace indicial;
 using namespace indicial::test;
@@ -66,6 +67,22 @@ double relative_gap(const MarchHistories& a, const MarchHistories& b) {
   return std::max(h, alpha);
 }
 
+// The histories of the exact propagation s(t) = exp(J t) s(0) at the march's output times.
+MarchHistories exact_histories(const LinearRotor& system, const MarchHistories& marched) {
+  const double c = reference_flow().chord, to_engine = reference_flow().velocity / c;
+  MarchHistories exact = marched;
+  for (std::size_t i = 0; i < marched.t.size(); ++i) {
+    const Eigen::MatrixXcd propagator = (system.jacobian * (marched.t[i] * to_engine)).exp();
+    const Eigen::VectorXcd s = propagator * system.initial;
+    for (Eigen::Index n = 0; n < marched.h.cols(); ++n) {
+      CHECK(std::abs(s(2 * n).imag()) < 1e-9);  // real motion
+      exact.h(i, n) = s(2 * n).real() * c;
+      exact.alpha(i, n) = s(2 * n + 1).real();
+    }
+  }
+  return exact;
+}
+
 }  // namespace
 
 TEST_CASE(
@@ -110,117 +127,6 @@ TEST_CASE("the record does not depend on how often it is taken", "[march][accura
   }
 }
 
-namespace {
-
-// The rotor as one linear system s' = J s, s = [x, x', y], written out from the documented
-// realisation of the fits, over the full spectrum l = 0..B-1 (complex), in engine units:
-//   (M_b - A_b) x'' = (P_b - K_b) x + V_b x' + G y,  y_(l,i)' = -mu_(l,i) y_(l,i) + input_l,
-// x = [h_0/c, alpha_0, h_1/c, alpha_1, ...], wave amplitudes X_l = (1/B) sum_n x_n exp(-j n b_l).
-struct LinearRotor {
-  Eigen::MatrixXcd jacobian;
-  Eigen::VectorXcd initial;
-  int dofs = 0;
-};
-
-LinearRotor assemble(const std::vector<BladeProperties>& rotor, const FlowConditions& flow,
-                     const RotorAeroModel& model, const InitialConditions& start) {
-  const int blades = static_cast<int>(rotor.size()), dofs = 2 * blades;
-  const double rho = flow.density, u = flow.velocity, c = flow.chord;
-  // Blade dofs -> wave dofs (H_l, A_l at 2l, 2l+1) and back.
-  Eigen::MatrixXcd to_waves = Eigen::MatrixXcd::Zero(dofs, dofs);
-  for (int l = 0; l < blades; ++l) {
-    for (int n = 0; n < blades; ++n) {
-      const Complex w = std::polar(1.0, -2.0 * kPi * l * n / blades) / double(blades);
-      to_waves(2 * l, 2 * n) = to_waves(2 * l + 1, 2 * n + 1) = w;
-    }
-  }
-  const Eigen::MatrixXcd to_blades = to_waves.inverse();
-  Eigen::MatrixXcd position = Eigen::MatrixXcd::Zero(dofs, dofs), velocity = position,
-                   added = position;
-  std::vector<double> decay;
-  std::vector<Eigen::VectorXcd> input_rows;  // per lag: its input as a row over [x, x']
-  std::vector<Eigen::VectorXcd> force_columns;
-  const int fits_force[4] = {0, 0, 1, 1}, fits_dof[4] = {0, 1, 0, 1};
-  for (int l = 0; l < blades; ++l) {
-    const IbpaModel& m = model.ibpas[l];
-    const RationalFit* fits[4] = {&m.lift_h, &m.lift_alpha, &m.moment_h, &m.moment_alpha};
-    for (int k = 0; k < 4; ++k) {
-      const RationalFit& fit = *fits[k];
-      const int f = 2 * l + fits_force[k], d = 2 * l + fits_dof[k], poles = fit.poles();
-      Complex lag_sum = 0.0, mu_sum = 0.0;
-      for (int i = 0; i < poles; ++i) {
-        lag_sum += fit.a[1 + i];
-        mu_sum += fit.a[1 + i] * fit.mu[i];
-        Eigen::VectorXcd row = Eigen::VectorXcd::Zero(2 * dofs);
-        Eigen::VectorXcd column = Eigen::VectorXcd::Zero(dofs);
-        const bool bending = fits_dof[k] == 0;
-        // input: H_l' (bending) or A_l (pitching); force gain -a mu or a mu^2.
-        row.segment(bending ? dofs : 0, dofs) = to_waves.row(d).transpose();
-        column(f) = bending ? -fit.a[1 + i] * fit.mu[i] : fit.a[1 + i] * fit.mu[i] * fit.mu[i];
-        decay.push_back(fit.mu[i]);
-        input_rows.push_back(row);
-        force_columns.push_back(column);
-      }
-      if (fits_dof[k] == 0) {
-        velocity(f, d) += fit.a[0] + lag_sum;
-        added(f, d) += fit.a[poles + 1];
-      } else {
-        position(f, d) += fit.a[0] - mu_sum;
-        velocity(f, d) += lag_sum + fit.a[poles + 1];
-        added(f, d) += fit.a[poles + 2];
-      }
-    }
-  }
-  // Wave-space gains to blade space.
-  position = to_blades * position * to_waves;
-  velocity = to_blades * velocity * to_waves;
-  added = to_blades * added * to_waves;
-  Eigen::MatrixXcd mass = Eigen::MatrixXcd::Zero(dofs, dofs), stiffness = mass;
-  for (int n = 0; n < blades; ++n) {
-    const BladeProperties& b = rotor[n];
-    const double md = b.mass * b.cg_offset, ea = b.inertia + b.mass * b.cg_offset * b.cg_offset;
-    mass(2 * n, 2 * n) = b.mass / (rho * c * c);
-    mass(2 * n, 2 * n + 1) = mass(2 * n + 1, 2 * n) = md / (rho * c * c * c);
-    mass(2 * n + 1, 2 * n + 1) = ea / (rho * c * c * c * c);
-    stiffness(2 * n, 2 * n) = b.bending_stiffness / (rho * u * u);
-    stiffness(2 * n + 1, 2 * n + 1) = b.torsion_stiffness / (rho * u * u * c * c);
-  }
-  const int lags = static_cast<int>(decay.size()), size = 2 * dofs + lags;
-  Eigen::MatrixXcd lag_forces(dofs, lags);
-  for (int i = 0; i < lags; ++i) lag_forces.col(i) = to_blades * force_columns[i];
-  const Eigen::MatrixXcd inverse = (mass - added).inverse();
-  LinearRotor system;
-  system.dofs = dofs;
-  system.jacobian = Eigen::MatrixXcd::Zero(size, size);
-  auto& j = system.jacobian;
-  j.block(0, dofs, dofs, dofs).setIdentity();
-  j.block(dofs, 0, dofs, dofs) = inverse * (position - stiffness);
-  j.block(dofs, dofs, dofs, dofs) = inverse * velocity;
-  j.block(dofs, 2 * dofs, dofs, lags) = inverse * lag_forces;
-  for (int i = 0; i < lags; ++i) {
-    j.block(2 * dofs + i, 0, 1, 2 * dofs) = input_rows[i].transpose();
-    j(2 * dofs + i, 2 * dofs + i) = -decay[i];
-  }
-  // Start: displacements, impulsive velocities, steady lags (pitching y = A_l / mu, bending 0).
-  system.initial = Eigen::VectorXcd::Zero(size);
-  for (int n = 0; n < blades; ++n) {
-    system.initial(2 * n) = start.h[n] / c;
-    system.initial(2 * n + 1) = start.alpha[n];
-    system.initial(dofs + 2 * n) = start.h_dot[n] / u;
-    system.initial(dofs + 2 * n + 1) = start.alpha_dot[n] * c / u;
-  }
-  for (int i = 0; i < lags; ++i) {
-    const bool pitching = input_rows[i].head(dofs).squaredNorm() > 0.0;
-    if (pitching) {
-      system.initial(2 * dofs + i) =
-          input_rows[i].head(dofs).cwiseProduct(system.initial.head(dofs)).sum() / decay[i];
-    }
-  }
-  return system;
-}
-
-}  // namespace
-
 TEST_CASE("mass mistuning of any size marches as the exact propagation of the linear model",
           "[march][accuracy][mistuning]") {
   // (B, mass spread): +-20 % mass, inertia and cg offsets on 5 blades; one blade +10 % mass.
@@ -238,18 +144,7 @@ TEST_CASE("mass mistuning of any size marches as the exact propagation of the li
     const MarchHistories marched =
         march(rotor, reference_flow(), model, initial, options).histories;
     const LinearRotor system = assemble(rotor, reference_flow(), model, initial);
-    const double c = reference_flow().chord, to_engine = reference_flow().velocity / c;
-    MarchHistories exact = marched;
-    for (std::size_t i = 0; i < marched.t.size(); ++i) {
-      const Eigen::MatrixXcd propagator = (system.jacobian * (marched.t[i] * to_engine)).exp();
-      const Eigen::VectorXcd s = propagator * system.initial;
-      for (int n = 0; n < blades; ++n) {
-        CHECK(std::abs(s(2 * n).imag()) < 1e-9);  // real motion
-        exact.h(i, n) = s(2 * n).real() * c;
-        exact.alpha(i, n) = s(2 * n + 1).real();
-      }
-    }
-    CHECK(relative_gap(marched, exact) < 1e-6);
+    CHECK(relative_gap(marched, exact_histories(system, marched)) < 1e-6);
   }
 }
 
@@ -321,5 +216,41 @@ TEST_CASE("a march beyond the internal-step bound or the floating-point range na
     FAIL("no error");
   } catch (const InputError& error) {
     CHECK(error.field() == "flow/velocity");
+  }
+}
+
+TEST_CASE("a coupled rotor marches as the exact propagation of the linear model",
+          "[march][accuracy][coupling]") {
+  // Mistuned blades and springs and dampers that differ per interface (blade-space path, B = 5
+  // by the direct transform, B = 17 by the FFT), and tuned blades with uniform coupling (per
+  // wave).
+  for (int blades : {5, 4, 17}) {
+    const bool tuned = blades == 4;
+    const RotorAeroModel model = rotor_model(blades, synthetic_model);
+    const std::vector<BladeProperties> rotor =
+        tuned ? std::vector<BladeProperties>(blades, reference_blade())
+              : mistuned_rotor(blades, 0.2);
+    const BladeProperties blade = reference_blade();
+    InterbladeCoupling shroud;
+    for (int n = 0; n < (tuned ? 1 : blades); ++n) {
+      shroud.bending_stiffness.push_back(0.2 * blade.bending_stiffness * (1.0 + 0.3 * std::cos(n)));
+      shroud.torsion_stiffness.push_back(0.1 * blade.torsion_stiffness * (1.0 + 0.4 * std::sin(n)));
+      shroud.bending_damping.push_back(3.0 + n);
+      shroud.torsion_damping.push_back(2e-3 * (1.0 + 0.5 * n));
+    }
+    const InitialConditions initial = start(blades);
+    MarchOptions options;
+    options.end_time = 0.02;
+    options.steps = 400;
+    options.output_every = blades == 17 ? 40 : 1;  // few matrix exponentials of the large system
+    const MarchHistories marched =
+        march(rotor, reference_flow(), model, initial, options, {}, nullptr, shroud).histories;
+    const LinearRotor coupled =
+        assemble(rotor, reference_flow(), model, initial, written_out_coupling(shroud, blades));
+    INFO("B = " << blades);
+    CHECK(relative_gap(marched, exact_histories(coupled, marched)) < 1e-6);
+    // The coupling matters: the uncoupled rotor's propagation is far from the march.
+    const LinearRotor uncoupled = assemble(rotor, reference_flow(), model, initial);
+    CHECK(relative_gap(marched, exact_histories(uncoupled, marched)) > 1e-2);
   }
 }

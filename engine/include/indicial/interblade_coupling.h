@@ -1,4 +1,4 @@
-// Structural coupling between the blades of a rotor (theory.md (5.11)-(5.13)): a part-span shroud
+// Structural coupling between the blades of a rotor (theory.md (5.17)-(5.20)): a part-span shroud
 // or the disk ties neighbouring blades together. Springs and dampers join blade n to blade n + 1
 // (mod B, interface n) in bending and in torsion, each given per interface so that the coupling
 // may itself be mistuned, or the whole blade-space stiffness matrix is given. Per unit span, SI:

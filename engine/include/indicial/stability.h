@@ -38,8 +38,9 @@ struct IbpaModes {
   std::vector<AeroelasticMode> modes;
 };
 
-// A tuned rotor: one small system per interblade phase angle l = 0..B-1 (the coupling between
-// blades must be uniform, std::invalid_argument otherwise).
+// A tuned rotor: one small system per interblade phase angle l = 0..B-1. A mistuned coupling
+// between blades enters by its average over the rotor (the part of it that keeps the waves
+// apart: for springs, the mean over the interfaces).
 std::vector<IbpaModes> tuned_rotor_modes(const BladeProperties& blade, const FlowConditions& flow,
                                          const RotorAeroModel& model, bool coupling = true,
                                          const InterbladeCoupling& interblade = {});
