@@ -15,6 +15,7 @@ using indicial::service::testing::forced_response_request;
 using indicial::service::testing::Json;
 using indicial::service::testing::RunningApp;
 using indicial::service::testing::stability_request;
+using indicial::testing::run_indicial;
 
 namespace {
 
