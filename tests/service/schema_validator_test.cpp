@@ -31,6 +31,7 @@ std::string request_schema_for(const std::string& file_name) {
   if (file_name.rfind("coefficients", 0) == 0) return "CoefficientsRequest";
   if (file_name.rfind("fit", 0) == 0) return "FitRequest";
   if (file_name.rfind("stability", 0) == 0) return "StabilityRequest";
+  if (file_name.rfind("shroud_coupled", 0) == 0) return "StabilityRequest";
   if (file_name.rfind("forces", 0) == 0) return "ForcesRequest";
   if (file_name.rfind("flutter", 0) == 0) return "FlutterRequest";
   if (file_name.rfind("forced_response_sweep", 0) == 0) return "ForcedResponseRequest";
