@@ -54,7 +54,11 @@ struct FrequencyDomainDecay {
 
 FrequencyDomainDecay frequency_domain_decay(const JobRequest& job, SingleDof dof) {
   const BladeProperties& blade = job.structure.front();
-  if (is_mistuned(job.structure) || job.settings.coupling || blade.cg_offset != 0.0) return {};
+  // Of one free blade: none for mistuned or structurally coupled blades.
+  if (is_mistuned(job.structure) || job.settings.coupling || blade.cg_offset != 0.0 ||
+      !job.interblade.none()) {
+    return {};
+  }
   const bool bending = dof == SingleDof::bending;
   const double omega = bending
                            ? std::sqrt(blade.bending_stiffness / blade.mass)

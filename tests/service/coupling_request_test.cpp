@@ -6,12 +6,14 @@
 #include <fstream>
 
 #include "app_fixture.h"
+#include "job_request.h"
 #include "run_binary.h"
 #include "schema_validator.h"
 
 using indicial::service::SchemaValidator;
 using indicial::service::testing::call;
 using indicial::service::testing::forced_response_request;
+using indicial::service::testing::job_request;
 using indicial::service::testing::Json;
 using indicial::service::testing::RunningApp;
 using indicial::service::testing::stability_request;
@@ -134,4 +136,27 @@ TEST_CASE("bad coupling input gets 422 naming the field", "[coupling][app]") {
   CHECK(rejected_pointer(running, "/v1/forced-response", forced) == "/coupling/torsion_stiffness");
   forced["coupling"] = {{"spring", 1.0}};
   CHECK(rejected_pointer(running, "/v1/forced-response", forced).rfind("/coupling", 0) == 0);
+}
+
+TEST_CASE("a job with mistuned coupling marches the whole rotor and says so", "[coupling][app]") {
+  Json request = job_request();
+  request["time"] = {{"end", 0.02}, {"steps", 200}};
+  request["coupling"] = {{"bending_stiffness", {3e4, 5e4, 4e4, 2e4}}, {"torsion_damping", 1e-3}};
+  const auto result = indicial::service::job_result_document(request, indicial::service::Limits{},
+                                                             nullptr, nullptr);
+  REQUIRE(result);
+  CHECK(SchemaValidator::published().validate("JobResult", *result).empty());
+  CHECK((*result)["stability"]["method"] == "rotor_shift_invert");
+  // Blade 0 starts displaced; the springs carry its motion to its neighbours' bending.
+  Json free = request;
+  free.erase("coupling");
+  const auto uncoupled =
+      indicial::service::job_result_document(free, indicial::service::Limits{}, nullptr, nullptr);
+  REQUIRE(uncoupled);
+  const auto largest = [](const Json& h) {
+    double peak = 0.0;
+    for (const Json& value : h) peak = std::max(peak, std::abs(value.get<double>()));
+    return peak;
+  };
+  CHECK(largest((*result)["blades"][1]["h"]) > 2.0 * largest((*uncoupled)["blades"][1]["h"]));
 }
