@@ -54,7 +54,11 @@ struct FrequencyDomainDecay {
 
 FrequencyDomainDecay frequency_domain_decay(const JobRequest& job, SingleDof dof) {
   const BladeProperties& blade = job.structure.front();
-  if (is_mistuned(job.structure) || job.settings.coupling || blade.cg_offset != 0.0) return {};
+  // Of one free blade: none for mistuned or structurally coupled blades.
+  if (is_mistuned(job.structure) || job.settings.coupling || blade.cg_offset != 0.0 ||
+      !job.interblade.none()) {
+    return {};
+  }
   const bool bending = dof == SingleDof::bending;
   const double omega = bending
                            ? std::sqrt(blade.bending_stiffness / blade.mass)
@@ -89,7 +93,7 @@ std::vector<BladeDecayTimes> eigen_decay(const JobRequest& job, const MarchHisto
                                          const RotorStability& stability) {
   if (!stability.mistuned) {
     return eigen_decay_times(job.structure, job.flow, job.rotor.aerodynamics, job.initial,
-                             job.settings.coupling);
+                             job.settings.coupling, job.interblade);
   }
   const double largest_h = result.h.size() ? result.h.cwiseAbs().maxCoeff() / job.flow.chord : 0.0;
   const double largest_alpha = result.alpha.size() ? result.alpha.cwiseAbs().maxCoeff() : 0.0;
@@ -105,8 +109,8 @@ std::vector<BladeDecayTimes> eigen_decay(const JobRequest& job, const MarchHisto
 }  // namespace
 
 DampingReport damping_report(const JobRequest& job, const MarchHistories& result) {
-  const RotorStability stability =
-      rotor_stability(job.structure, job.flow, job.rotor.aerodynamics, job.settings.coupling);
+  const RotorStability stability = rotor_stability(job.structure, job.flow, job.rotor.aerodynamics,
+                                                   job.settings.coupling, job.interblade);
   const FrequencyDomainDecay bending = frequency_domain_decay(job, SingleDof::bending);
   const FrequencyDomainDecay torsion = frequency_domain_decay(job, SingleDof::torsion);
   const std::vector<BladeDecayTimes> eigen = eigen_decay(job, result, stability);

@@ -14,7 +14,7 @@ namespace {
 ObjectReader job_reader(const nlohmann::json& body) {
   return ObjectReader(body, "",
                       {"cascade", "blades", "fit", "fit_id", "flow", "structure", "mistuning",
-                       "initial", "time", "aero", "output", "forcing", "options"});
+                       "coupling", "initial", "time", "aero", "output", "forcing", "options"});
 }
 
 // initial[key]: exactly B numbers, scaled (degrees to radians); missing means zeros.
@@ -106,12 +106,13 @@ void check_march_cost(const MarchShape& shape, const Limits& limits) {
 // The rotor within the nondimensional envelope and its march within the internal-step budget,
 // as far as it is known before the fit: exactly for a stored fit, else from the forcing alone.
 void check_march_budget(const MarchShape& shape, const std::vector<BladeProperties>& blades,
-                        const FlowConditions& flow,
+                        const InterbladeCoupling& interblade, const FlowConditions& flow,
                         const std::optional<EngineOrderForcing>& forcing,
                         const std::optional<RotorAeroModel>& model) {
   check_nondimensional(blades, flow);
   answering_input_errors([&] {
-    march_internal_steps(blades, flow, model ? &*model : nullptr, shape.settings, forcing);
+    march_internal_steps(blades, flow, model ? &*model : nullptr, shape.settings, forcing,
+                         interblade);
   });
 }
 
@@ -146,10 +147,12 @@ JobRequest read_job_request(const nlohmann::json& body, const Limits& limits, St
   job.settings = shape.settings;
   job.flow = read_flow(request);
   job.structure = read_blade_properties(request, shape.blades);
+  job.interblade = read_interblade_coupling(request, shape.blades);
   job.initial = read_initial_conditions(request, shape.blades);
   job.forcing = read_forcing(request);
   job.rotor = read_rotor_request(request, limits, store);
-  check_march_budget(shape, job.structure, job.flow, job.forcing, job.rotor.aerodynamics);
+  check_march_budget(shape, job.structure, job.interblade, job.flow, job.forcing,
+                     job.rotor.aerodynamics);
   return job;
 }
 
@@ -157,7 +160,7 @@ std::optional<nlohmann::json> march_document(const JobRequest& job, const JobPro
   ProgressCallback marching;
   if (progress) marching = [&progress](double done) { return progress(JobPhase::kMarching, done); };
   const MarchResult result = march(job.structure, job.flow, job.rotor.aerodynamics, job.initial,
-                                   job.settings, job.forcing, marching);
+                                   job.settings, job.forcing, marching, job.interblade);
   if (result.summary.cancelled) return std::nullopt;
   if (progress && !progress(JobPhase::kChecking, 1.0)) return std::nullopt;
   const MarchHistories& histories = result.histories;
@@ -190,6 +193,7 @@ void check_job_request(const nlohmann::json& body, const Limits& limits, const S
   std::optional<MarchShape> shape;
   std::optional<FlowConditions> flow;
   std::vector<BladeProperties> structure;
+  InterbladeCoupling interblade;
   std::optional<EngineOrderForcing> forcing;
   std::optional<RotorAeroModel> model;
   require_all({[&] {
@@ -197,11 +201,14 @@ void check_job_request(const nlohmann::json& body, const Limits& limits, const S
                  check_march_cost(*shape, limits);
                },
                [&] { flow = read_flow(request); },
-               [&] { structure = read_blade_properties(request, blades); },
+               [&] {
+                 structure = read_blade_properties(request, blades);
+                 interblade = read_interblade_coupling(request, blades);
+               },
                [&] { read_initial_conditions(request, blades); },
                [&] { forcing = read_forcing(request); },
                [&] { model = check_rotor_source(read_rotor_source(request, limits), store); }});
-  check_march_budget(*shape, structure, *flow, forcing, model);
+  check_march_budget(*shape, structure, interblade, *flow, forcing, model);
 }
 
 std::optional<nlohmann::json> job_result_document(const nlohmann::json& body, const Limits& limits,
