@@ -51,9 +51,12 @@ CoefficientsRequest read_coefficients_request(const nlohmann::json& body, const 
   parsed.terms = read_solver_terms(request);
   const auto rows =
       static_cast<std::int64_t>(parsed.rotor.ibpas.size() * parsed.reduced_frequencies.size());
-  require(rows <= limits.max_coefficient_rows, "/reduced_frequencies",
+  const bool compressible = parsed.cascade.geometry.mach > 0.0;
+  const std::int64_t most_rows =
+      compressible ? limits.max_compressible_coefficient_rows : limits.max_coefficient_rows;
+  require(rows <= most_rows, "/reduced_frequencies",
           "phase angles x frequencies = " + std::to_string(rows) + " exceeds the limit of " +
-              std::to_string(limits.max_coefficient_rows));
+              std::to_string(most_rows) + (compressible ? " at mach > 0" : ""));
   return parsed;
 }
 

@@ -468,6 +468,8 @@ void Application::add_routes() {
                                {"max_body_bytes", limits.max_body_bytes},
                                {"max_queued_jobs", limits.max_queued_jobs},
                                {"max_frequencies", limits.max_frequencies},
+                               {"max_compressible_coefficient_rows",
+                                limits.max_compressible_coefficient_rows},
                                {"max_running_computations", computations_.running_limit()},
                                {"max_waiting_computations", computations_.waiting_limit()}});
   });

@@ -15,6 +15,8 @@ struct Limits {
   int max_queued_jobs = 64;                       // jobs waiting for a worker
   int max_frequencies = 4001;                     // reduced frequencies per coefficient request
   std::int64_t max_coefficient_rows = 100000;     // IBPAs x frequencies per synchronous request
+  // The same at mach > 0, where a row costs about 10 ms instead of 50 us (acoustic mode sums).
+  std::int64_t max_compressible_coefficient_rows = 1000;
 
   // The defaults overridden by INDICIAL_MAX_BLADES, INDICIAL_MAX_STEPS,
   // INDICIAL_MAX_OUTPUT_VALUES, INDICIAL_MAX_BODY_BYTES, INDICIAL_MAX_QUEUED_JOBS,

@@ -73,3 +73,15 @@ TEST_CASE("the fit identity carries mach only when it is not 0", "[mach]") {
   CHECK(compressible["cascade"]["mach"] == 0.5);
   CHECK(compressible != incompressible);
 }
+
+TEST_CASE("a coefficient request at mach > 0 has its own, smaller row limit", "[mach]") {
+  Limits limits;
+  limits.max_compressible_coefficient_rows = 4;
+  const Json request = coefficients_request();  // 4 blades x 3 frequencies = 12 rows
+  CHECK(refused_at([&] { read_coefficients_request(request, limits); }) == "none");
+  CHECK(refused_at([&] { read_coefficients_request(with_mach(request, 0.5), limits); }) ==
+        "/reduced_frequencies");
+  limits.max_compressible_coefficient_rows = 12;
+  CHECK(refused_at([&] { read_coefficients_request(with_mach(request, 0.5), limits); }) ==
+        "none");
+}
