@@ -76,7 +76,7 @@ TEST_CASE("fitted functions match fresh coefficients between the samples", "[cas
   }
 }
 
-TEST_CASE("fits at beta and 2 pi - beta are conjugates; at 0 and pi their a's are real",
+TEST_CASE("fits at beta and 2 pi - beta are conjugates, at 0 and pi their a's are real",
           "[cascade_fit]") {
   const auto rotor = indicial::fit_rotor(kReference, 6, settings_with_poles(2));
   for (int l = 0; l < 6; ++l) {

@@ -63,7 +63,7 @@ TEST_CASE("mach 0 takes the incompressible solver bit for bit", "[compressible]"
   CHECK(row.moment_alpha == direct.moment_alpha);
 }
 
-TEST_CASE("mach outside [0, 0.95] is refused naming cascade/mach", "[compressible]") {
+TEST_CASE("mach outside 0 <= M <= 0.95 is refused naming cascade/mach", "[compressible]") {
   for (double mach : {-0.1, 0.96, 1.0, std::nan("")}) {
     CHECK(field_of_error(reference_cascade(mach), 0.5) == "cascade/mach");
   }

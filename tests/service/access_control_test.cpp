@@ -87,7 +87,7 @@ TEST_CASE("with tokens, health is open and metrics are open unless restricted", 
   CHECK(restricted.as("ops-secret", "GET", "/metrics").status == 200);
 }
 
-TEST_CASE("a read token reads but may not submit; the scheme is case-insensitive", "[auth]") {
+TEST_CASE("a read token reads but may not submit, the scheme is case-insensitive", "[auth]") {
   TokenApp test;
   CHECK(test.as("reader-secret", "GET", "/v1/limits").status == 200);
   CHECK(
@@ -201,7 +201,7 @@ TEST_CASE("the access log names the token's holder, never the token", "[auth]") 
   CHECK(lines.find(sha256_hex("alice-secret")) == std::string::npos);
 }
 
-TEST_CASE("each token has its share of the job queue; beyond it 429", "[auth][fair]") {
+TEST_CASE("each token has its share of the job queue, beyond it 429", "[auth][fair]") {
   RunningApp test([](AppOptions& options) {
     options.tokens = team_tokens();
     options.limits.max_queued_jobs = 4;
@@ -228,7 +228,7 @@ TEST_CASE("each token has its share of the job queue; beyond it 429", "[auth][fa
   test.march->hold = false;
 }
 
-TEST_CASE("each token has its share of the synchronous computations; beyond it 429",
+TEST_CASE("each token has its share of the synchronous computations, beyond it 429",
           "[auth][fair]") {
   RunningApp test([](AppOptions& options) {
     options.tokens = team_tokens();

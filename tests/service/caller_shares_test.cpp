@@ -6,7 +6,7 @@
 
 using namespace indicial::service;
 
-TEST_CASE("a caller holds at most its share; others are not affected", "[fair]") {
+TEST_CASE("a caller holds at most its share, others are not affected", "[fair]") {
   CallerShares shares(2);
   std::vector<CallerShares::Share> alice;
   alice.push_back(*shares.take("alice"));

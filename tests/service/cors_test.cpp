@@ -32,7 +32,7 @@ std::optional<std::string> header(const HttpResponse& response, const std::strin
 
 }  // namespace
 
-TEST_CASE("origins must be scheme://host[:port]", "[cors]") {
+TEST_CASE("origins must be scheme://host or scheme://host:port", "[cors]") {
   std::string error;
   CHECK(CorsPolicy::is_valid_origin("https://tools.example.com", &error));
   CHECK(CorsPolicy::is_valid_origin("http://localhost:5173", &error));

@@ -1,6 +1,8 @@
 // cascade.mach at the API: coefficients at M = 0.5, its range, the time-domain refusal and the
 // fit identity.
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
 #include <string>
 
 #include "app_fixture.h"
@@ -43,7 +45,7 @@ TEST_CASE("coefficients at mach 0.5 are answered and differ from mach 0", "[mach
   CHECK(lift != lift_zero);
 }
 
-TEST_CASE("mach outside [0, 1) is refused at /cascade/mach", "[mach]") {
+TEST_CASE("mach outside 0 <= M < 1 is refused at /cascade/mach", "[mach]") {
   const Limits limits;
   for (double mach : {-0.1, 1.0, 1.5}) {
     CHECK(refused_at([&] {
@@ -82,6 +84,22 @@ TEST_CASE("a coefficient request at mach > 0 has its own, smaller row limit", "[
   CHECK(refused_at([&] { read_coefficients_request(with_mach(request, 0.5), limits); }) ==
         "/reduced_frequencies");
   limits.max_compressible_coefficient_rows = 12;
-  CHECK(refused_at([&] { read_coefficients_request(with_mach(request, 0.5), limits); }) ==
-        "none");
+  CHECK(refused_at([&] { read_coefficients_request(with_mach(request, 0.5), limits); }) == "none");
+}
+
+TEST_CASE("the shipped compressible examples are answered with finite coefficients", "[mach]") {
+  for (const char* name : {"coefficients_mach05", "coefficients_mach07"}) {
+    INFO(name);
+    std::ifstream file(std::string(INDICIAL_SOURCE_DIR) + "/clients/examples/" + name + ".json");
+    const Json request = Json::parse(file);
+    const Json answer = coefficients_document(request, Limits{});
+    CHECK(answer["cascade"]["mach"] == request["cascade"]["mach"]);
+    REQUIRE(answer["rows"].size() == 4 * 21);
+    for (const Json& row : answer["rows"]) {
+      for (const char* c : {"C_Lh", "C_La", "C_Mh", "C_Ma"}) {
+        CHECK(std::isfinite(row[c]["re"].get<double>()));
+        CHECK(std::isfinite(row[c]["im"].get<double>()));
+      }
+    }
+  }
 }

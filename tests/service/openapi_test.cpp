@@ -173,7 +173,7 @@ TEST_CASE("errors are problem documents and every body-taking route declares the
   CHECK(has_header(response("post", "/v1/jobs", "429"), "Retry-After"));
 }
 
-TEST_CASE("API tokens are an optional bearer scheme; 401 and 403 are declared", "[schema]") {
+TEST_CASE("API tokens are an optional bearer scheme, 401 and 403 are declared", "[schema]") {
   CHECK(openapi()["components"]["securitySchemes"]["bearerToken"]["scheme"] == "bearer");
   CHECK(openapi()["security"] == json::parse(R"([{}, {"bearerToken": []}])"));
   for_each_operation([&](const json& op, const std::string& method, const std::string& path) {

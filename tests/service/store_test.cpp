@@ -101,7 +101,7 @@ TEST_CASE("a store file from a newer schema is refused", "[store]") {
   CHECK_THROWS_WITH(Store::open(path), Catch::Contains("newer than this program"));
 }
 
-TEST_CASE("a stored fit is found by its cache key and id; other keys miss", "[store]") {
+TEST_CASE("a stored fit is found by its cache key and id, other keys miss", "[store]") {
   TempDirectory directory;
   auto store = Store::open(directory.file("store.db"));
   CHECK_FALSE(store->find_fit_by_key("key-a"));
