@@ -7,15 +7,16 @@
 #include "aeroelastic_system.h"
 #include "bracketed_root.h"
 #include "indicial/input_error.h"
+#include "mode_shape.h"
 #include "rotor_structure.h"
 
 namespace indicial {
 namespace {
 
-// A mode's motion in the traveling waves it lives in, per wave (H, A) scaled by the square roots
-// of the mean blade's stiffnesses, (sqrt(K_h) H, sqrt(K_a) A) in SI: its squared entries are the
+// A mode's motion in the traveling waves it lives in (mode_shape.h): its squared entries are the
 // strain energies of bending and torsion.
-using Motion = Eigen::VectorXcd;
+using Motion = detail::StrainMotion;
+using detail::bending_share;
 
 // An eigenvalue is static (zero frequency) when |Im| is below this share of its modulus.
 constexpr double kStaticShare = 1e-8;
@@ -53,15 +54,6 @@ std::vector<WaveGroup> wave_groups(int blades, bool mistuned) {
   return groups;
 }
 
-// The mean of the blades' stiffnesses [K_h, K_a] in SI.
-Eigen::Vector2d mean_stiffness(const std::vector<BladeProperties>& blades) {
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const BladeProperties& blade : blades) {
-    mean += Eigen::Vector2d(blade.bending_stiffness, blade.torsion_stiffness);
-  }
-  return mean / static_cast<double>(blades.size());
-}
-
 class WaveSolver {
  public:
   WaveSolver(const std::vector<BladeProperties>& blades, const RotorAeroModel& model,
@@ -69,8 +61,7 @@ class WaveSolver {
       : blades_(blades),
         options_(options),
         aero_(realise(model, options.coupling, model.blades())),
-        energy_scale_(
-            mean_stiffness(blades).cwiseSqrt().cwiseProduct(Eigen::Vector2d(options.chord, 1.0))) {}
+        energy_scale_(detail::strain_scale(blades, options.chord)) {}
 
   FlowConditions flow_at(double velocity) const {
     return {options_.density, velocity, options_.chord};
@@ -90,11 +81,7 @@ class WaveSolver {
       const bool is_static = std::abs(lambda.imag()) <= kStaticShare * std::abs(lambda);
       if (is_static && lambda.real() > 0.0) solution.static_unstable = true;
       if (!eigen.structural[k] || is_static || lambda.imag() < 0.0) continue;
-      Motion motion(2 * system.waves());
-      for (int w = 0; w < system.waves(); ++w) {
-        motion[2 * w] = energy_scale_[0] * eigen.eigenvectors(system.offset[w], k);
-        motion[2 * w + 1] = energy_scale_[1] * eigen.eigenvectors(system.offset[w] + 1, k);
-      }
+      const Motion motion = detail::strain_motion(system, eigen.eigenvectors.col(k), energy_scale_);
       WaveMode mode{detail::mode_of(lambda, eigen.share[k], flow), motion};
       if (!std::isfinite(mode.mode.damping_ratio) || !std::isfinite(mode.mode.frequency_hz)) {
         throw InputError("structure", "a mode of this structure and flow is not a finite number");
@@ -118,14 +105,6 @@ class WaveSolver {
   Eigen::Vector2d energy_scale_;  // from the engine's (H / c, A) to Motion
   int solves_ = 0;
 };
-
-// K_h |H|^2 / (K_h |H|^2 + K_a |A|^2) over the waves: the share of the strain energy in bending.
-double bending_share(const Motion& motion) {
-  double bending = 0.0;
-  for (Eigen::Index w = 0; 2 * w < motion.size(); ++w) bending += std::norm(motion[2 * w]);
-  const double total = motion.squaredNorm();
-  return total > 0.0 ? bending / total : 0.0;
-}
 
 // The wave of `group` that carries the largest share of the motion's strain energy.
 int dominant_wave(const WaveGroup& group, const Motion& motion) {

@@ -10,11 +10,13 @@
 #include "aeroelastic_system.h"
 #include "indicial/cascade.h"
 #include "indicial/stability.h"
+#include "mode_shape.h"
 
 namespace indicial {
 namespace {
 
 using detail::AeroelasticSystem;
+using detail::rotor_mode;
 using Eigen::MatrixXcd;
 using Eigen::VectorXcd;
 
@@ -77,35 +79,6 @@ class ShiftInvert {
   Eigen::PartialPivLU<MatrixXcd> lu_;
 };
 
-// Where a mode (eigenvector z in wave coordinates) lives: per wave and per blade.
-RotorMode rotor_mode(const AeroelasticSystem& system, const VectorXcd& z,
-                     const AeroelasticMode& mode) {
-  const int waves = system.waves();
-  RotorMode result{mode, std::vector<double>(waves, 0.0), std::vector<double>(waves, 0.0), 0};
-  double total = 0.0;
-  for (int w = 0; w < waves; ++w) {
-    for (int d = 0; d < 2; ++d) result.ibpa_content[w] += std::norm(z[system.offset[w] + d]);
-    total += result.ibpa_content[w];
-  }
-  for (double& share : result.ibpa_content) share /= total;
-  // Blade n moves as sum_l Z_l exp(j n beta_l); Parseval: the blade shares also sum to total B.
-  std::vector<Complex> roots(waves);
-  for (int k = 0; k < waves; ++k) roots[k] = std::polar(1.0, 2.0 * kPi * k / waves);
-  for (int n = 0; n < waves; ++n) {
-    for (int d = 0; d < 2; ++d) {
-      Complex amplitude = 0.0;
-      for (int w = 0; w < waves; ++w) {
-        amplitude += z[system.offset[w] + d] * roots[(n * system.ibpas[w]) % waves];
-      }
-      result.blade_participation[n] += std::norm(amplitude) / (total * waves);
-    }
-  }
-  result.dominant_blade = static_cast<int>(
-      std::max_element(result.blade_participation.begin(), result.blade_participation.end()) -
-      result.blade_participation.begin());
-  return result;
-}
-
 // The frequency [U/c] of the mean blade's least-damped tuned mode, over every phase angle.
 double least_damped_tuned_frequency(const detail::RotorStructure& structure,
                                     const AeroStateSpace& aero, const FlowConditions& flow) {
@@ -125,7 +98,8 @@ double least_damped_tuned_frequency(const detail::RotorStructure& structure,
   return frequency;
 }
 
-LeastDampedModes every_blade_mode(const AeroelasticSystem& system, const FlowConditions& flow) {
+LeastDampedModes every_blade_mode(const AeroelasticSystem& system, const FlowConditions& flow,
+                                  const Eigen::Vector2d& scale) {
   const detail::Eigensystem eigen = detail::solve(system);
   std::vector<std::pair<AeroelasticMode, int>> modes;
   for (int k = 0; k < eigen.eigenvalues.size(); ++k) {
@@ -137,7 +111,7 @@ LeastDampedModes every_blade_mode(const AeroelasticSystem& system, const FlowCon
   });
   LeastDampedModes result;
   for (const auto& [mode, k] : modes) {
-    result.modes.push_back(rotor_mode(system, eigen.eigenvectors.col(k), mode));
+    result.modes.push_back(rotor_mode(system, eigen.eigenvectors.col(k), mode, scale));
   }
   result.krylov_dimension = 0;
   return result;
@@ -155,7 +129,8 @@ LeastDampedModes least_damped_modes(const std::vector<BladeProperties>& blades,
   std::vector<int> ibpas(b);
   for (int l = 0; l < b; ++l) ibpas[l] = l;
   const AeroelasticSystem system = detail::assemble(structure, aero, ibpas);
-  if (system.size <= dense_limit) return every_blade_mode(system, flow);
+  const Eigen::Vector2d scale = detail::strain_scale(blades, flow.chord);
+  if (system.size <= dense_limit) return every_blade_mode(system, flow, scale);
   const double frequency = least_damped_tuned_frequency(structure, aero, flow);
   // Just right of the imaginary axis: the less damped of two modes at the same distance in
   // frequency is the nearer, up to growth rates of 1% of the frequency.
@@ -214,7 +189,7 @@ LeastDampedModes least_damped_modes(const std::vector<BladeProperties>& blades,
     if (!settled && !complete) continue;
     if (modes.empty()) break;
     LeastDampedModes result;
-    for (const auto& [mode, z] : modes) result.modes.push_back(rotor_mode(system, z, mode));
+    for (const auto& [mode, z] : modes) result.modes.push_back(rotor_mode(system, z, mode, scale));
     result.krylov_dimension = m;
     return result;
   }
@@ -243,7 +218,7 @@ RotorStability rotor_stability(const std::vector<BladeProperties>& blades,
         if (mode.damping_ratio >= least) continue;
         least = mode.damping_ratio;
         result.least_damped = {mode, std::vector<double>(b, 1.0 / b), std::vector<double>(b, 0.0),
-                               0};
+                               0, wave.ibpa};
         result.least_damped.ibpa_content[l] = 1.0;
       }
     }

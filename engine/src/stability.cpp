@@ -10,6 +10,7 @@
 #include "aeroelastic_system.h"
 #include "indicial/cascade.h"
 #include "indicial/input_error.h"
+#include "mode_shape.h"
 #include "rotor_structure.h"
 
 namespace indicial {
@@ -35,17 +36,18 @@ void require_finite(const AeroelasticMode& mode) {
                    "nondimensional structure (mass ratio, reduced frequencies) nearer to 1");
 }
 
-std::vector<AeroelasticMode> structural_modes(const Eigensystem& eigen,
-                                              const FlowConditions& flow) {
-  std::vector<AeroelasticMode> modes;
+// The structural modes of positive frequency with their eigenvector columns, sorted by frequency.
+std::vector<std::pair<AeroelasticMode, int>> structural_modes(const Eigensystem& eigen,
+                                                              const FlowConditions& flow) {
+  std::vector<std::pair<AeroelasticMode, int>> modes;
   for (int k = 0; k < eigen.eigenvalues.size(); ++k) {
     if (eigen.structural[k] && eigen.eigenvalues[k].imag() > 0.0) {
-      modes.push_back(mode_of(eigen.eigenvalues[k], eigen.share[k], flow));
-      require_finite(modes.back());
+      modes.emplace_back(mode_of(eigen.eigenvalues[k], eigen.share[k], flow), k);
+      require_finite(modes.back().first);
     }
   }
-  std::sort(modes.begin(), modes.end(), [](const AeroelasticMode& a, const AeroelasticMode& b) {
-    return a.frequency_hz < b.frequency_hz;
+  std::sort(modes.begin(), modes.end(), [](const auto& a, const auto& b) {
+    return a.first.frequency_hz < b.first.frequency_hz;
   });
   return modes;
 }
@@ -96,20 +98,45 @@ std::vector<IbpaModes> tuned_rotor_modes(const BladeProperties& blade, const Flo
   const detail::RotorStructure structure(std::vector<BladeProperties>(model.blades(), blade), flow,
                                          model.blades(), interblade);
   const AeroStateSpace aero = realise(model, coupling, model.blades());
+  const Eigen::Vector2d scale = detail::strain_scale({blade}, flow.chord);
   std::vector<IbpaModes> result;
   for (int l = 0; l < model.blades(); ++l) {
-    result.push_back(
-        {model.ibpas[l].ibpa, structural_modes(solve(assemble(structure, aero, {l})), flow)});
+    const AeroelasticSystem system = assemble(structure, aero, {l});
+    const Eigensystem eigen = solve(system);
+    IbpaModes wave{model.ibpas[l].ibpa, {}};
+    for (auto [mode, k] : structural_modes(eigen, flow)) {
+      mode.bending_share =
+          detail::bending_share(detail::strain_motion(system, eigen.eigenvectors.col(k), scale));
+      wave.modes.push_back(mode);
+    }
+    result.push_back(std::move(wave));
   }
   return result;
+}
+
+std::vector<RotorMode> rotor_mode_shapes(const std::vector<BladeProperties>& blades,
+                                         const FlowConditions& flow, const RotorAeroModel& model,
+                                         bool coupling, const InterbladeCoupling& interblade) {
+  const detail::RotorStructure structure(blades, flow, model.blades(), interblade);
+  const AeroStateSpace aero = realise(model, coupling, model.blades());
+  const AeroelasticSystem system = assemble(structure, aero, all_ibpas(model.blades()));
+  const Eigensystem eigen = solve(system);
+  const Eigen::Vector2d scale = detail::strain_scale(blades, flow.chord);
+  std::vector<RotorMode> modes;
+  for (const auto& [mode, k] : structural_modes(eigen, flow)) {
+    modes.push_back(detail::rotor_mode(system, eigen.eigenvectors.col(k), mode, scale));
+  }
+  return modes;
 }
 
 std::vector<AeroelasticMode> rotor_modes(const std::vector<BladeProperties>& blades,
                                          const FlowConditions& flow, const RotorAeroModel& model,
                                          bool coupling, const InterbladeCoupling& interblade) {
-  const detail::RotorStructure structure(blades, flow, model.blades(), interblade);
-  const AeroStateSpace aero = realise(model, coupling, model.blades());
-  return structural_modes(solve(assemble(structure, aero, all_ibpas(model.blades()))), flow);
+  std::vector<AeroelasticMode> modes;
+  for (const RotorMode& shape : rotor_mode_shapes(blades, flow, model, coupling, interblade)) {
+    modes.push_back(shape.mode);
+  }
+  return modes;
 }
 
 std::vector<BladeDecayTimes> eigen_decay_times(const std::vector<BladeProperties>& blades,

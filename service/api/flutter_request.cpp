@@ -6,6 +6,7 @@
 #include "indicial/input_error.h"
 #include "indicial/nondimensional_range.h"
 #include "input_errors.h"
+#include "mode_label.h"
 #include "sweep_request.h"
 #include "violations.h"
 
@@ -41,11 +42,6 @@ nlohmann::json optional_numbers(const std::vector<std::optional<double>>& values
     list.push_back(value ? nlohmann::json(*value) : nlohmann::json());
   }
   return list;
-}
-
-// A mode is called after the motion that has the larger share of |h|^2 + |alpha|^2.
-const char* mode_label(double bending_share) {
-  return bending_share >= 0.5 ? "bending" : "torsion";
 }
 
 nlohmann::json curve_json(const FlutterCurve& curve) {

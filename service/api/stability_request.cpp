@@ -2,20 +2,40 @@
 
 #include "indicial/stability.h"
 #include "input_errors.h"
+#include "mode_label.h"
 #include "violations.h"
 
 namespace indicial::service {
 namespace {
 
+nlohmann::json mode_json(const AeroelasticMode& mode) {
+  return {{"frequency_hz", mode.frequency_hz},
+          {"damping_ratio", mode.damping_ratio},
+          {"decay_time", mode.decay_time ? nlohmann::json(*mode.decay_time) : nlohmann::json()},
+          {"eigenvalue", complex_json(mode.eigenvalue)},
+          {"label", mode_label(mode.bending_share)},
+          {"bending_share", mode.bending_share}};
+}
+
 nlohmann::json modes_json(const std::vector<AeroelasticMode>& modes, bool& stable) {
   nlohmann::json list = nlohmann::json::array();
   for (const AeroelasticMode& mode : modes) {
     stable = stable && mode.eigenvalue.real() < 0.0;
-    list.push_back(
-        {{"frequency_hz", mode.frequency_hz},
-         {"damping_ratio", mode.damping_ratio},
-         {"decay_time", mode.decay_time ? nlohmann::json(*mode.decay_time) : nlohmann::json()},
-         {"eigenvalue", complex_json(mode.eigenvalue)}});
+    list.push_back(mode_json(mode));
+  }
+  return list;
+}
+
+// The modes of the whole rotor, each with where it lives.
+nlohmann::json rotor_modes_json(const std::vector<RotorMode>& modes, bool& stable) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const RotorMode& shape : modes) {
+    stable = stable && shape.mode.eigenvalue.real() < 0.0;
+    nlohmann::json mode = mode_json(shape.mode);
+    mode["dominant_blade"] = shape.dominant_blade;
+    mode["dominant_ibpa_deg"] = degrees(shape.dominant_ibpa);
+    mode["participation"] = shape.blade_participation;
+    list.push_back(std::move(mode));
   }
   return list;
 }
@@ -55,9 +75,10 @@ nlohmann::json stability_response(const StabilityRequest& request, const RotorRe
   const int blades = static_cast<int>(request.structure.size());
   if (is_mistuned(request.structure) || couples_waves(request.interblade, blades)) {
     bool full_stable = true;
-    full = {{"modes", modes_json(rotor_modes(request.structure, request.flow, rotor.aerodynamics,
-                                             request.coupling, request.interblade),
-                                 full_stable)}};
+    full = {{"modes",
+             rotor_modes_json(rotor_mode_shapes(request.structure, request.flow, rotor.aerodynamics,
+                                                request.coupling, request.interblade),
+                              full_stable)}};
     stable = full_stable;
   }
   return {{"tuned", std::move(tuned)},

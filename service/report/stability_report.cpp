@@ -19,11 +19,12 @@ std::vector<std::string> mode_row(std::vector<std::string> leading, const Json& 
   leading.push_back(html_cell(mode.at("damping_ratio")));
   leading.push_back(html_cell(mode.at("decay_time")));
   leading.push_back(html_complex(mode.at("eigenvalue")));
+  leading.push_back(html_cell(mode.at("label")));
   return leading;
 }
 
 const std::vector<std::string> kModeColumns = {"frequency [Hz]", "damping ratio", "decay time [s]",
-                                               "eigenvalue [1/s]"};
+                                               "eigenvalue [1/s]", "label"};
 
 // The least-damped mode of the rotor that decides the verdict: the mistuned rotor's when there
 // is one, else the tuned rotor's over every IBPA; with its description.
@@ -78,10 +79,13 @@ std::string mistuned_section(const Json& response) {
   Rows rows;
   int index = 0;
   for (const Json& mode : response["mistuned"].at("modes")) {
-    rows.push_back(mode_row({std::to_string(index++)}, mode));
+    std::vector<std::string> row = mode_row({std::to_string(index++)}, mode);
+    row.push_back(html_cell(mode.at("dominant_blade")));
+    rows.push_back(std::move(row));
   }
   std::vector<std::string> header = {"mode"};
   header.insert(header.end(), kModeColumns.begin(), kModeColumns.end());
+  header.push_back("dominant blade");
   return html_section("Mistuned rotor",
                       "<p>Every structural mode of the whole rotor, in order of frequency.</p>\n" +
                           html_table(header, rows));

@@ -31,11 +31,24 @@ struct AeroelasticMode {
   double damping_ratio = 0.0;        // -Re(lambda) / |lambda|
   std::optional<double> decay_time;  // -1 / Re(lambda) [s]; empty when the mode does not decay
   double structural_share = 0.0;     // share of the eigenvector in the blade states, 0..1
+  // K_h |h|^2 / (K_h |h|^2 + K_a |alpha|^2) of the blade motion over the waves, with the mean
+  // blade's stiffnesses: the share of the mode's strain energy in bending, 0..1.
+  double bending_share = 0.0;
 };
 
 struct IbpaModes {
   double ibpa = 0.0;  // beta [rad]
   std::vector<AeroelasticMode> modes;
+};
+
+// A structural mode of the whole rotor and where it lives. Shares are of |h|^2 + |alpha|^2 with h
+// in chords (the mode's blade motion), each list summing to 1.
+struct RotorMode {
+  AeroelasticMode mode;
+  std::vector<double> blade_participation;  // [n], blade n's share
+  std::vector<double> ibpa_content;         // [l], the traveling wave beta_l = 2 pi l / B's share
+  int dominant_blade = 0;                   // the blade of largest participation
+  double dominant_ibpa = 0.0;               // beta [rad] of the wave of largest ibpa_content
 };
 
 // A tuned rotor: one small system per interblade phase angle l = 0..B-1. A mistuned coupling
@@ -46,7 +59,13 @@ std::vector<IbpaModes> tuned_rotor_modes(const BladeProperties& blade, const Flo
                                          const InterbladeCoupling& interblade = {});
 
 // The whole rotor, every blade with its own properties (one dense system of all phase angles,
-// size B (4 + lag states per IBPA); cost O(size^3)).
+// size B (4 + lag states per IBPA); cost O(size^3)): its structural modes and where each lives.
+std::vector<RotorMode> rotor_mode_shapes(const std::vector<BladeProperties>& blades,
+                                         const FlowConditions& flow, const RotorAeroModel& model,
+                                         bool coupling = true,
+                                         const InterbladeCoupling& interblade = {});
+
+// The modes of rotor_mode_shapes alone.
 std::vector<AeroelasticMode> rotor_modes(const std::vector<BladeProperties>& blades,
                                          const FlowConditions& flow, const RotorAeroModel& model,
                                          bool coupling = true,
@@ -65,15 +84,6 @@ std::vector<BladeDecayTimes> eigen_decay_times(const std::vector<BladeProperties
                                                const InitialConditions& initial,
                                                bool coupling = true,
                                                const InterbladeCoupling& interblade = {});
-
-// A structural mode of the whole rotor and where it lives. Shares are of |h|^2 + |alpha|^2 with h
-// in chords (the mode's blade motion), each list summing to 1.
-struct RotorMode {
-  AeroelasticMode mode;
-  std::vector<double> blade_participation;  // [n], blade n's share
-  std::vector<double> ibpa_content;         // [l], the traveling wave beta_l = 2 pi l / B's share
-  int dominant_blade = 0;                   // the blade of largest participation
-};
 
 // The least-damped structural modes of a mistuned rotor (smallest damping ratio first) without
 // the dense eigenproblem: shift-invert Arnoldi on the rotor's system, the shift just right of
