@@ -323,14 +323,19 @@ TEST_CASE("response documents are checked against their schemas too", "[schema]"
   resource["progress"] = 1.5;
   check_single_error("Job", resource, "/progress", "must be <= 1");
 
-  const json mode = {{"frequency_hz", 107.6},
-                     {"damping_ratio", 0.01},
-                     {"decay_time", nullptr},
-                     {"eigenvalue", {{"re", -1.0}, {"im", 676.0}}}};
+  const json mode = {{"frequency_hz", 107.6}, {"damping_ratio", 0.01},
+                     {"decay_time", nullptr}, {"eigenvalue", {{"re", -1.0}, {"im", 676.0}}},
+                     {"label", "bending"},    {"bending_share", 0.9}};
   json stability = {
       {"tuned", {{{"ibpa_deg", 0.0}, {"modes", {mode}}}}}, {"mistuned", nullptr}, {"stable", true}};
   CHECK(errors_of("StabilityResponse", stability).empty());
   stability["mistuned"] = {{"modes", {mode}}};
+  CHECK_FALSE(errors_of("StabilityResponse", stability).empty());  // where the mode lives
+  json rotor_mode = mode;
+  rotor_mode["dominant_blade"] = 1;
+  rotor_mode["dominant_ibpa_deg"] = 90.0;
+  rotor_mode["participation"] = {0.1, 0.7, 0.1, 0.1};
+  stability["mistuned"] = {{"modes", {rotor_mode}}};
   CHECK(errors_of("StabilityResponse", stability).empty());
 
   const json problem = {
