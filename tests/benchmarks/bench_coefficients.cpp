@@ -7,31 +7,18 @@
 #include <cstdio>
 #include <vector>
 
+#include "cpu_time.h"
 #include "indicial/coefficient_envelope.h"
 #include "indicial/coefficients.h"
 
 namespace {
 
-double thread_cpu_milliseconds() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return now.tv_sec * 1e3 + now.tv_nsec * 1e-6;
-}
-
 // The median CPU time of `repeats` tables (CPU time, so that other load does not count).
 double median_milliseconds(int repeats, const indicial::Cascade& cascade, int blades,
                            const std::vector<double>& frequencies) {
-  std::vector<double> times;
-  for (int r = 0; r < repeats; ++r) {
-    const double start = thread_cpu_milliseconds();
-    const auto rows =
-        indicial::coefficient_table(cascade, indicial::rotor_ibpas(blades), frequencies).rows;
-    const double stop = thread_cpu_milliseconds();
-    if (rows.empty()) return -1.0;
-    times.push_back(stop - start);
-  }
-  std::nth_element(times.begin(), times.begin() + repeats / 2, times.end());
-  return times[repeats / 2];
+  return median_thread_cpu_milliseconds(repeats, [&] {
+    indicial::coefficient_table(cascade, indicial::rotor_ibpas(blades), frequencies);
+  });
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "../engine/aero_test_models.h"
+#include "cpu_time.h"
 #include "indicial/interblade_coupling.h"
 #include "indicial/march.h"
 #include "indicial/stability.h"
@@ -17,35 +18,10 @@
 using namespace indicial;
 using namespace indicial::test;
 
-namespace {
-
-// Torsion and bending stiffness scattered by +-5% in a fixed pattern.
-std::vector<BladeProperties> mistuned_rotor(int blades) {
-  std::vector<BladeProperties> rotor(blades, reference_blade());
-  for (int n = 0; n < blades; ++n) {
-    rotor[n].torsion_stiffness *= 1.0 + 0.05 * ((n * 37) % 11 - 5) / 5.0;
-    rotor[n].bending_stiffness *= 1.0 + 0.05 * ((n * 53) % 7 - 3) / 3.0;
-  }
-  return rotor;
-}
-
-double median_cpu_seconds(int repeats, const std::function<void()>& run) {
-  std::vector<double> seconds;
-  for (int r = 0; r < repeats; ++r) {
-    const std::clock_t start = std::clock();
-    run();
-    seconds.push_back(static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC);
-  }
-  std::sort(seconds.begin(), seconds.end());
-  return seconds[seconds.size() / 2];
-}
-
-}  // namespace
-
 int main() {
   const int blades = 24;
   const RotorAeroModel model = rotor_model(blades, synthetic_model);
-  const auto rotor = mistuned_rotor(blades);
+  const auto rotor = scattered_rotor(blades);
   const BladeProperties blade = reference_blade();
   InterbladeCoupling uniform, mistuned;
   uniform.bending_stiffness = {0.1 * blade.bending_stiffness};

@@ -7,37 +7,13 @@
 #include <vector>
 
 #include "../engine/aero_test_models.h"
+#include "cpu_time.h"
 #include "damping_summary.h"
 #include "indicial/march.h"
 #include "indicial/stability.h"
 
 using namespace indicial;
 using namespace indicial::test;
-
-namespace {
-
-// Torsion and bending stiffness scattered by +-5% in a fixed pattern.
-std::vector<BladeProperties> mistuned_rotor(int blades) {
-  std::vector<BladeProperties> rotor(blades, reference_blade());
-  for (int n = 0; n < blades; ++n) {
-    rotor[n].torsion_stiffness *= 1.0 + 0.05 * ((n * 37) % 11 - 5) / 5.0;
-    rotor[n].bending_stiffness *= 1.0 + 0.05 * ((n * 53) % 7 - 3) / 3.0;
-  }
-  return rotor;
-}
-
-double median_cpu_seconds(int repeats, const std::function<void()>& run) {
-  std::vector<double> seconds;
-  for (int r = 0; r < repeats; ++r) {
-    const std::clock_t start = std::clock();
-    run();
-    seconds.push_back(static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC);
-  }
-  std::sort(seconds.begin(), seconds.end());
-  return seconds[seconds.size() / 2];
-}
-
-}  // namespace
 
 int main() {
   std::printf("%5s %12s %14s %14s %8s %14s\n", "B", "march [ms]", "summary [ms]", "dense eig [ms]",
@@ -47,7 +23,7 @@ int main() {
     job.rotor.blades = blades;
     job.rotor.aerodynamics = rotor_model(blades, synthetic_model);
     job.flow = reference_flow();
-    job.structure = mistuned_rotor(blades);
+    job.structure = scattered_rotor(blades);
     job.initial.h.assign(blades, 0.0);
     job.initial.h[0] = 0.002;
     job.settings.steps = 4000;

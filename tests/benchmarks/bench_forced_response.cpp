@@ -8,25 +8,11 @@
 #include <functional>
 #include <vector>
 
+#include "cpu_time.h"
 #include "indicial/cascade_fit.h"
 #include "indicial/forced_response.h"
 
 using namespace indicial;
-
-namespace {
-
-double median_cpu_seconds(int repeats, const std::function<void()>& run) {
-  std::vector<double> seconds;
-  for (int r = 0; r < repeats; ++r) {
-    const std::clock_t start = std::clock();
-    run();
-    seconds.push_back(static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC);
-  }
-  std::sort(seconds.begin(), seconds.end());
-  return seconds[seconds.size() / 2];
-}
-
-}  // namespace
 
 int main() {
   const Cascade cascade{30.0 * kPi / 180.0, 1.0, 0.5};

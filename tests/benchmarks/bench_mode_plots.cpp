@@ -9,23 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "cpu_time.h"
 #include "flutter_request.h"
 #include "mode_plots.h"
-
-namespace {
-
-double median_cpu_seconds(int repeats, const std::function<void()>& run) {
-  std::vector<double> seconds;
-  for (int r = 0; r < repeats; ++r) {
-    const std::clock_t start = std::clock();
-    run();
-    seconds.push_back(static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC);
-  }
-  std::sort(seconds.begin(), seconds.end());
-  return seconds[seconds.size() / 2];
-}
-
-}  // namespace
 
 int main() {
   std::ifstream file(std::string(INDICIAL_SOURCE_DIR) + "/clients/examples/flutter_reference.json");

@@ -67,7 +67,8 @@ int main() {
       store->create_job(id, job_request);
       const auto job = store->claim_next_queued();
       for (int p = 1; p <= kProgressUpdates; ++p) {
-        store->update_progress(job->id, JobPhase::kMarching, p / double(kProgressUpdates));
+        store->update_progress(job->id, indicial::service::JobPhase::kMarching,
+                               p / double(kProgressUpdates));
       }
       store->finish_job(job->id, result_body, std::to_string(i));
       if (!store->get_result(id)) std::abort();

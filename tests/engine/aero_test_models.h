@@ -131,4 +131,14 @@ inline IbpaModel still_air_model(double beta) {
 inline BladeProperties reference_blade() { return {0.8640, 0.000462, 0.0, 394600.0, 211.0}; }
 inline FlowConditions reference_flow() { return {1.225, 75.0, 0.10}; }
 
+// The reference blade with torsion and bending stiffness scattered by +-5% in a fixed pattern.
+inline std::vector<BladeProperties> scattered_rotor(int blades) {
+  std::vector<BladeProperties> rotor(blades, reference_blade());
+  for (int n = 0; n < blades; ++n) {
+    rotor[n].torsion_stiffness *= 1.0 + 0.05 * ((n * 37) % 11 - 5) / 5.0;
+    rotor[n].bending_stiffness *= 1.0 + 0.05 * ((n * 53) % 7 - 3) / 3.0;
+  }
+  return rotor;
+}
+
 }  // namespace indicial::test
