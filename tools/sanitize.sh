@@ -10,7 +10,7 @@ jobs="$(nproc)"
 
 # Catch2 tags run under ThreadSanitizer: the code with threads. Tags that no test carries (yet)
 # are skipped, so the list can name parts before they exist.
-tsan_tags=(store http metrics runner jobs app contract cli)
+tsan_tags=(store http metrics runner jobs app contract cli auth cors tls fair)
 
 
 # CPU ticks (user + system) of this shell and of every finished child, grandchildren included.
