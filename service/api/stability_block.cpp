@@ -5,6 +5,7 @@
 #include <string>
 
 #include "indicial/cascade.h"
+#include "mode_label.h"
 
 namespace indicial::service {
 namespace {
@@ -14,7 +15,9 @@ nlohmann::json least_damped_json(const RotorStability& stability) {
   nlohmann::json mode = {
       {"frequency_hz", least.mode.frequency_hz},
       {"damping_ratio", least.mode.damping_ratio},
-      {"decay_time", least.mode.decay_time ? nlohmann::json(*least.mode.decay_time) : nullptr}};
+      {"decay_time", least.mode.decay_time ? nlohmann::json(*least.mode.decay_time) : nullptr},
+      {"label", mode_label(least.mode.bending_share)},
+      {"bending_share", least.mode.bending_share}};
   if (stability.mistuned) {
     mode["dominant_blade"] = least.dominant_blade;
     mode["participation"] = least.blade_participation;

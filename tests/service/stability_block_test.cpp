@@ -62,6 +62,13 @@ TEST_CASE("the mistuned rotor example is reported unstable, as the dense eigen-a
   }
   CHECK(least < 0.0);
   CHECK(mode["damping_ratio"].get<double>() == Approx(least).epsilon(1e-9));
+  // The shift-invert search and the dense solve label the same mode alike.
+  for (const json& m : dense["mistuned"]["modes"]) {
+    if (m["damping_ratio"].get<double>() != least) continue;
+    CHECK(mode["bending_share"].get<double>() ==
+          Approx(m["bending_share"].get<double>()).margin(1e-9));
+    CHECK(mode["label"] == m["label"]);
+  }
   CHECK(mode["frequency_hz"].get<double>() == Approx(frequency).epsilon(1e-12));
   CHECK(mode["decay_time"].is_null());  // it grows
   CHECK(mode["participation"].size() == 4);
