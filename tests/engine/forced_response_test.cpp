@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "aero_test_models.h"
@@ -52,6 +53,25 @@ Complex fitted_harmonic(const std::vector<double>& t, const std::vector<double>&
   }
   const Eigen::Vector2d ab = basis.colPivHouseholderQr().solve(values);
   return {ab[0], -ab[1]};  // a cos + b sin = Re((a - j b) exp(j w t))
+}
+
+// The largest relative difference over the blades between the marched record's late harmonic
+// (fitted from `start`) and the steady response, for h and for alpha.
+std::pair<double, double> largest_harmonic_errors(const MarchHistories& record,
+                                                  const std::vector<BladeHarmonic>& steady,
+                                                  double w, double start) {
+  double h_error = 0.0, alpha_error = 0.0;
+  for (std::size_t n = 0; n < steady.size(); ++n) {
+    const int blade = static_cast<int>(n);
+    const Complex h =
+        fitted_harmonic(record.t, MarchHistories::of_blade(record.h, blade), w, start);
+    const Complex alpha =
+        fitted_harmonic(record.t, MarchHistories::of_blade(record.alpha, blade), w, start);
+    h_error = std::max(h_error, std::abs(h - steady[n].h) / std::abs(steady[n].h));
+    alpha_error =
+        std::max(alpha_error, std::abs(alpha - steady[n].alpha) / std::abs(steady[n].alpha));
+  }
+  return {h_error, alpha_error};
 }
 
 // The aerodynamic force matrix of phase angle l at reduced frequency k, SI (N/m and N per m and
@@ -206,15 +226,7 @@ TEST_CASE("the tuned steady amplitude is the late-time amplitude of a long march
         march(blades, reference_flow(), model, {}, settings, forcing).histories;
     const auto steady = steady_response(blades, reference_flow(), model, forcing, 104.0);
     const double start = settings.end_time - 5.0 * period, w = 2 * kPi * forcing.frequency_hz;
-    double h_error = 0.0, alpha_error = 0.0;
-    for (int n = 0; n < b; ++n) {
-      const Complex h = fitted_harmonic(record.t, MarchHistories::of_blade(record.h, n), w, start);
-      const Complex alpha =
-          fitted_harmonic(record.t, MarchHistories::of_blade(record.alpha, n), w, start);
-      h_error = std::max(h_error, std::abs(h - steady[n].h) / std::abs(steady[n].h));
-      alpha_error =
-          std::max(alpha_error, std::abs(alpha - steady[n].alpha) / std::abs(steady[n].alpha));
-    }
+    const auto [h_error, alpha_error] = largest_harmonic_errors(record, steady, w, start);
     INFO("slowest decay " << slowest << " s, march " << settings.end_time << " s");
     CHECK(h_error < 1e-5);
     CHECK(alpha_error < 1e-5);
@@ -248,14 +260,9 @@ TEST_CASE(
       steady_response(blades, reference_flow(), model, forcing, 104.0, true, shroud);
   const auto uncoupled = steady_response(blades, reference_flow(), model, forcing, 104.0);
   const double start = settings.end_time - 5.0 * period, w = 2 * kPi * forcing.frequency_hz;
-  double h_error = 0.0, alpha_error = 0.0, coupling_effect = 0.0;
+  const auto [h_error, alpha_error] = largest_harmonic_errors(record, steady, w, start);
+  double coupling_effect = 0.0;
   for (int n = 0; n < b; ++n) {
-    const Complex h = fitted_harmonic(record.t, MarchHistories::of_blade(record.h, n), w, start);
-    const Complex alpha =
-        fitted_harmonic(record.t, MarchHistories::of_blade(record.alpha, n), w, start);
-    h_error = std::max(h_error, std::abs(h - steady[n].h) / std::abs(steady[n].h));
-    alpha_error =
-        std::max(alpha_error, std::abs(alpha - steady[n].alpha) / std::abs(steady[n].alpha));
     coupling_effect =
         std::max(coupling_effect, std::abs(uncoupled[n].h - steady[n].h) / std::abs(steady[n].h));
   }
