@@ -271,6 +271,7 @@ auto without_internal_text(std::ostream* log, March march) -> decltype(march()) 
 }  // namespace
 
 struct Application::FinishedResult {
+  std::optional<Job> job;
   std::optional<JobResult> result;
   HttpResponse problem;  // when there is no result
 };
@@ -613,10 +614,10 @@ HttpResponse Application::get_job(const HttpRequest& request) const {
 Application::FinishedResult Application::finished_result(const HttpRequest& request) const {
   const std::string job_id = request.path_param("id");
   const std::optional<Job> job = visible_job(request, job_id);
-  if (!job) return {std::nullopt, not_found("job " + job_id)};
+  if (!job) return {std::nullopt, std::nullopt, not_found("job " + job_id)};
   std::optional<JobResult> result =
       job->status == JobStatus::kSucceeded ? store_->get_result(job_id) : std::nullopt;
-  if (result) return {std::move(result), {}};
+  if (result) return {job, std::move(result), {}};
   std::string detail = "Job " + job_id + " is " + std::string(to_string(job->status));
   detail += job->error ? " (" + *job->error + ")." : ".";
   if (is_unfinished(job->status)) detail += " Poll the job and try again once it has succeeded.";
@@ -624,7 +625,7 @@ Application::FinishedResult Application::finished_result(const HttpRequest& requ
   if (is_unfinished(job->status)) {
     problem.headers.emplace("Retry-After", std::to_string(options_.retry_after_s));
   }
-  return {std::nullopt, std::move(problem)};
+  return {job, std::nullopt, std::move(problem)};
 }
 
 HttpResponse Application::get_job_result(const HttpRequest& request) const {
@@ -659,26 +660,23 @@ HttpResponse Application::get_job_plot(const HttpRequest& request) const {
   const JobPlotOptions options = job_plot_options(request);
   const FinishedResult finished = finished_result(request);
   if (!finished.result) return finished.problem;
-  const std::string job_id = request.path_param("id");
   if (!options.forces) {
-    return conditional(request, strong_etag("plot.svg " + finished.result->etag),
-                       [&] { return svg_response(cached_job_plot(job_id, *finished.result)); });
+    return conditional(request, strong_etag("plot.svg " + finished.result->etag), [&] {
+      return svg_response(cached_job_plot(*finished.job, *finished.result));
+    });
   }
   // The picture with forces is drawn for each request; only the default one is kept.
   return conditional(request, strong_etag("plot.svg?forces=true " + finished.result->etag), [&] {
-    const std::optional<Job> job = store_->get_job(job_id);
     return svg_response(job_plot_svg(Json::parse(finished.result->body),
-                                     job ? Json::parse(job->request) : Json(), options));
+                                     Json::parse(finished.job->request), options));
   });
 }
 
-std::string Application::cached_job_plot(const std::string& job_id, const JobResult& result) const {
+std::string Application::cached_job_plot(const Job& job, const JobResult& result) const {
   if (result.plot) return *result.plot;
-  const std::optional<Job> job = store_->get_job(job_id);
-  std::string svg =
-      job_plot_svg(Json::parse(result.body), job ? Json::parse(job->request) : Json());
+  std::string svg = job_plot_svg(Json::parse(result.body), Json::parse(job.request));
   try {
-    store_->store_plot(job_id, svg);
+    store_->store_plot(job.id, svg);
   } catch (const StoreUnavailable&) {
     // Rendered again on the next request, once the database takes writes.
   }

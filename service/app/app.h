@@ -122,8 +122,8 @@ class Application {
   HttpResponse get_job(const HttpRequest& request) const;
   HttpResponse get_job_result(const HttpRequest& request) const;
   HttpResponse get_job_plot(const HttpRequest& request) const;
-  // The stored plot.svg of a result, else rendered now and kept with the result.
-  std::string cached_job_plot(const std::string& job_id, const JobResult& result) const;
+  // The stored plot.svg of the job's result, else rendered now and kept with the result.
+  std::string cached_job_plot(const Job& job, const JobResult& result) const;
   HttpResponse cancel_job(const HttpRequest& request);
   // The HTML pages (report_routes.cpp): GET /, /v1/jobs/{id}/report.html,
   // /v1/fits/{id}/report.html.

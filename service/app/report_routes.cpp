@@ -30,7 +30,7 @@ HttpResponse Application::get_job_report(const HttpRequest& request) const {
       job->status == JobStatus::kSucceeded ? store_->get_result(id) : std::nullopt;
   if (!result) return html_response(job_report_html(*job, nlohmann::json(), ""));
   return html_response(
-      job_report_html(*job, nlohmann::json::parse(result->body), cached_job_plot(id, *result)));
+      job_report_html(*job, nlohmann::json::parse(result->body), cached_job_plot(*job, *result)));
 }
 
 HttpResponse Application::get_fit_report(const HttpRequest& request) const {
