@@ -16,6 +16,7 @@
 #include "lag_weights.h"
 #include "march_initial_state.h"
 #include "march_step_control.h"
+#include "rotor_friction.h"
 #include "rotor_structure.h"
 #include "wave_forcing.h"
 
@@ -55,7 +56,7 @@ class RotorMarcher {
   RotorMarcher(const std::vector<BladeProperties>& blades, const FlowConditions& flow,
                const RotorAeroModel& model, const InitialConditions& initial,
                const MarchOptions& options, const std::optional<EngineOrderForcing>& forcing,
-               const InterbladeCoupling& interblade);
+               const InterbladeCoupling& interblade, const FrictionDampers& friction);
 
   MarchResult run(const ProgressCallback& progress);
 
@@ -84,6 +85,9 @@ class RotorMarcher {
   void subtract_stiffness_mistuning(const VectorXcd& z);
   void wave_coupling();
   void subtract_coupling(const VectorXcd& z);
+  void add_friction(const VectorXcd& z);
+  void advance_friction();
+  void summarise_friction();
   void internal_step(bool record_first_stage);
   void record(double s, const VectorXcd& z, const VectorXcd& dz);
   void store_inputs(long step, const VectorXcd& z);
@@ -100,6 +104,7 @@ class RotorMarcher {
   detail::LagLayout lags_;
   detail::EffectiveMass mass_;
   detail::WaveForcing forcing_;
+  std::optional<detail::RotorFriction> friction_;
   int state_lags_;  // lag states in the state vector
   int substeps_;
   double ds_;       // internal step (engine time)
@@ -128,6 +133,10 @@ class RotorMarcher {
   ArrayXcd coupling_stiffness_[2], coupling_damping_[2];
   // Mistuned coupling: blade states [h, alpha, h', alpha'] (4 B) and coupling forces (2 B).
   Eigen::VectorXd blade_states_, coupling_forces_;
+  // Friction: the forces on the blades of the last stage (engine units), the peak displacements
+  // from internal step amplitude_from_ on.
+  std::vector<double> friction_h_, friction_a_, peak_h_, peak_a_;
+  long amplitude_from_ = 0;
 
   MarchResult result_;
 };
@@ -136,7 +145,7 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
                            const RotorAeroModel& model, const InitialConditions& initial,
                            const MarchOptions& options,
                            const std::optional<EngineOrderForcing>& forcing,
-                           const InterbladeCoupling& interblade)
+                           const InterbladeCoupling& interblade, const FrictionDampers& friction)
     : options_(options),
       flow_(flow),
       blades_(model.blades()),
@@ -147,6 +156,9 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
       lags_(detail::lag_layout(aero_)),
       mass_(structure_, aero_, transform_),
       forcing_(forcing, flow, blades_),
+      friction_(friction.none()
+                    ? std::nullopt
+                    : std::make_optional<detail::RotorFriction>(friction, blades_, flow)),
       state_lags_(direct() ? 0 : lags_.size()),
       substeps_(choose_substeps(forcing)),
       ds_(options.end_time / options.steps * flow.velocity / flow.chord / substeps_) {
@@ -172,6 +184,11 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
   index_lag_inputs();
   for (auto* v : {&blade_h_, &blade_a_, &blade_c_h_, &blade_c_a_}) v->assign(blades_, 0.0);
   if (structure_.coupled) wave_coupling();
+  if (friction_) {
+    for (auto* v : {&friction_h_, &friction_a_, &peak_h_, &peak_a_}) v->assign(blades_, 0.0);
+    const long internal = static_cast<long>(options.steps) * substeps_;
+    amplitude_from_ = internal - static_cast<long>(friction.amplitude_window * internal);
+  }
   if (direct()) {
     input_history_.assign(
         2, Eigen::MatrixXcd::Zero(nl_, static_cast<long>(options.steps) * substeps_ + 1));
@@ -186,8 +203,10 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
 }
 
 int RotorMarcher::choose_substeps(const std::optional<EngineOrderForcing>& forcing) const {
-  return detail::budgeted_substeps(detail::fastest_rate(structure_, aero_), flow_, options_,
-                                   forcing);
+  const double rate = friction_
+                          ? detail::fastest_rate(structure_, aero_, friction_->stuck_stiffness())
+                          : detail::fastest_rate(structure_, aero_);
+  return detail::budgeted_substeps(rate, flow_, options_, forcing);
 }
 
 void RotorMarcher::size_record() {
@@ -197,6 +216,11 @@ void RotorMarcher::size_record() {
   h.t.resize(samples);
   for (BladeSeries* series : {&h.h, &h.alpha, &h.lift, &h.moment}) {
     series->resize(samples, blades_);
+  }
+  if (friction_) {
+    for (BladeSeries* series : {&h.friction_lift, &h.friction_moment}) {
+      series->resize(samples, blades_);
+    }
   }
 }
 
@@ -310,6 +334,39 @@ void RotorMarcher::subtract_coupling(const VectorXcd& z) {
   residual_ -= correction_;
 }
 
+// residual += FFT_l(f), the friction forces on the blades at the stage's displacements with the
+// sliders held (theory.md (5.25)): the rotor is nonlinear, so they are evaluated in blade space.
+void RotorMarcher::add_friction(const VectorXcd& z) {
+  transform_.inverse(z.data(), blade_h_.data());
+  transform_.inverse(z.data() + nl_, blade_a_.data());
+  friction_->forces(blade_h_.data(), blade_a_.data(), friction_h_.data(), friction_a_.data());
+  transform_.forward(friction_h_.data(), correction_.data());
+  transform_.forward(friction_a_.data(), correction_.data() + nl_);
+  residual_ += correction_;
+}
+
+// The return map of every contact at the end of an internal step, and the peak displacements.
+void RotorMarcher::advance_friction() {
+  transform_.inverse(z_.data(), blade_h_.data());
+  transform_.inverse(z_.data() + nl_, blade_a_.data());
+  friction_->advance(blade_h_.data(), blade_a_.data());
+  if (step_ < amplitude_from_) return;
+  for (int n = 0; n < blades_; ++n) {
+    peak_h_[n] = std::max(peak_h_[n], std::abs(blade_h_[n]));
+    peak_a_[n] = std::max(peak_a_[n], std::abs(blade_a_[n]));
+  }
+}
+
+void RotorMarcher::summarise_friction() {
+  const double c = flow_.chord, u = flow_.velocity;
+  FrictionSummary summary{friction_->dissipated(), peak_h_, peak_a_};
+  for (int n = 0; n < blades_; ++n) {
+    summary.dissipated_energy[n] *= flow_.density * u * u * c * c;
+    summary.peak_h[n] *= c;
+  }
+  result_.friction = std::move(summary);
+}
+
 // dz = [H', A', effective mass^-1 (forces - stiffness), lag inputs] at engine time s.
 void RotorMarcher::derivative(double s, const VectorXcd& z, Stage stage, VectorXcd& dz,
                               bool record_sample) {
@@ -343,6 +400,7 @@ void RotorMarcher::derivative(double s, const VectorXcd& z, Stage stage, VectorX
   residual_.tail(nl_) -= structure_.mean.stiffness(1, 1) * a;
   if (structure_.stiffness_mistuned) subtract_stiffness_mistuning(z);
   if (structure_.coupled) subtract_coupling(z);
+  if (friction_) add_friction(z);
   dz.head(2 * nl_) = z.segment(2 * nl_, 2 * nl_);
   mass_.solve(residual_.data(), dz.data() + 2 * nl_);
   if (record_sample) record(s, z, dz);
@@ -394,6 +452,12 @@ void RotorMarcher::record(double s, const VectorXcd& z, const VectorXcd& dz) {
     transform_.inverse(wave_force_.data(), series.row(row).data());
     series.row(row) *= f == 0 ? q : q * c;
   }
+  if (friction_) {
+    for (int n = 0; n < blades_; ++n) {
+      out.friction_lift(row, n) = q * friction_h_[n];
+      out.friction_moment(row, n) = q * c * friction_a_[n];
+    }
+  }
 }
 
 // A non-finite record means the motion outgrew floating point: an unstable rotor marched over too
@@ -434,6 +498,7 @@ MarchResult RotorMarcher::run(const ProgressCallback& progress) {
       if (direct()) sum_history(step_);
       internal_step(sub == 0 && step % every == 0);
       ++step_;
+      if (friction_) advance_friction();
       if (direct()) store_inputs(step_, z_);
     }
   }
@@ -446,6 +511,12 @@ MarchResult RotorMarcher::run(const ProgressCallback& progress) {
   out.t.resize(sample_);
   for (BladeSeries* series : {&out.h, &out.alpha, &out.lift, &out.moment}) {
     series->conservativeResize(sample_, blades_);
+  }
+  if (friction_) {
+    for (BladeSeries* series : {&out.friction_lift, &out.friction_moment}) {
+      series->conservativeResize(sample_, blades_);
+    }
+    summarise_friction();
   }
   check_finite();
   summary.march_seconds =
@@ -465,12 +536,16 @@ std::vector<double> MarchHistories::of_blade(const BladeSeries& series, int blad
 long march_internal_steps(const std::vector<BladeProperties>& blades, const FlowConditions& flow,
                           const RotorAeroModel* model, const MarchOptions& options,
                           const std::optional<EngineOrderForcing>& forcing,
-                          const InterbladeCoupling& interblade) {
+                          const InterbladeCoupling& interblade, const FrictionDampers& friction) {
   validate(flow);
   double rate = 0.0;
   if (model != nullptr) {
-    rate = detail::fastest_rate(detail::RotorStructure(blades, flow, model->blades(), interblade),
-                                realise(*model, options.coupling, model->blades() / 2 + 1));
+    const int b = model->blades();
+    const Eigen::MatrixXd contacts =
+        friction.none() ? Eigen::MatrixXd()
+                        : detail::RotorFriction(friction, b, flow).stuck_stiffness();
+    rate = detail::fastest_rate(detail::RotorStructure(blades, flow, b, interblade),
+                                realise(*model, options.coupling, b / 2 + 1), contacts);
   }
   return static_cast<long>(options.steps) * detail::budgeted_substeps(rate, flow, options, forcing);
 }
@@ -478,9 +553,10 @@ long march_internal_steps(const std::vector<BladeProperties>& blades, const Flow
 MarchResult march(const std::vector<BladeProperties>& blades, const FlowConditions& flow,
                   const RotorAeroModel& model, const InitialConditions& initial,
                   const MarchOptions& options, const std::optional<EngineOrderForcing>& forcing,
-                  const ProgressCallback& progress, const InterbladeCoupling& interblade) {
+                  const ProgressCallback& progress, const InterbladeCoupling& interblade,
+                  const FrictionDampers& friction) {
   validate(options);
-  RotorMarcher marcher(blades, flow, model, initial, options, forcing, interblade);
+  RotorMarcher marcher(blades, flow, model, initial, options, forcing, interblade, friction);
   return marcher.run(progress);
 }
 

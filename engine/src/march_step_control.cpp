@@ -31,7 +31,8 @@ Eigen::Matrix2d coupling_bound(const Eigen::MatrixXd& coupling) {
 
 }  // namespace
 
-double fastest_rate(const RotorStructure& structure, const AeroStateSpace& aero) {
+double fastest_rate(const RotorStructure& structure, const AeroStateSpace& aero,
+                    const Eigen::MatrixXd& contact_stiffness) {
   double fastest = 0.0;
   // The coupling between blades stiffens and damps every wave by at most these bounds.
   Eigen::Matrix2cd coupling_stiffness = Eigen::Matrix2cd::Zero();
@@ -39,6 +40,9 @@ double fastest_rate(const RotorStructure& structure, const AeroStateSpace& aero)
   if (structure.coupled) {
     coupling_stiffness = coupling_bound(structure.coupling.stiffness).cast<Complex>();
     coupling_damping = coupling_bound(structure.coupling.damping).cast<Complex>();
+  }
+  if (contact_stiffness.size() > 0) {
+    coupling_stiffness += coupling_bound(contact_stiffness).cast<Complex>();
   }
   for (int l = 0; l < aero.ibpa_count; ++l) {
     Eigen::Matrix2cd steady_position = aero.position_gain[l];

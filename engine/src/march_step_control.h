@@ -17,8 +17,10 @@ inline constexpr double kLargestPhasePerStep = 0.1;
 // An upper estimate of the fastest structural or aeroelastic rate |lambda| [1/engine time],
 // over every blade and IBPA: per 2x2 system (M - A_l) x'' = V_l x' + (P_l - K) x, the largest
 // root magnitude is at most rho(M^-1 V) + sqrt(rho(M^-1 (K - P))), taken with the lags frozen
-// and with the lags at their steady state (their gain / mu added to P or V).
-double fastest_rate(const RotorStructure& structure, const AeroStateSpace& aero);
+// and with the lags at their steady state (their gain / mu added to P or V). `contact_stiffness`
+// (2B x 2B over [H, A], or empty) stiffens the rotor further: the friction contacts all stuck.
+double fastest_rate(const RotorStructure& structure, const AeroStateSpace& aero,
+                    const Eigen::MatrixXd& contact_stiffness = {});
 
 // Substeps per requested step of length ds (engine time).
 int substeps_per_step(double fastest_rate, double ds);

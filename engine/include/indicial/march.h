@@ -7,7 +7,10 @@
 // with A_l the aerodynamic added mass, F_l the quasi-steady and lag forces, E_l the external
 // forcing and dK, dM each blade's deviation from the mean stiffness and mass (mistuning). The
 // coupling between blades (interblade_coupling.h) adds -K_c x - C_c x': per wave its circulant
-// eigenvalues when uniform, in blade space through the transforms when mistuned. The
+// eigenvalues when uniform, in blade space through the transforms when mistuned. Friction dampers
+// (friction_damper.h) are nonlinear: their force is evaluated in blade space from the stage's
+// displacements with the sliders held, and transformed to the waves; the return map moves the
+// sliders once per internal step. The
 // effective mass on the left is constant: it is inverted once (per IBPA when the blade masses
 // are equal, as one dense operator otherwise), so mass mistuning of any size is exact.
 //
@@ -36,6 +39,7 @@
 #include <vector>
 
 #include "indicial/aero_model.h"
+#include "indicial/friction_damper.h"
 #include "indicial/interblade_coupling.h"
 #include "indicial/structure.h"
 
@@ -86,6 +90,9 @@ struct MarchHistories {
   BladeSeries alpha;      // [rad]
   BladeSeries lift;       // aerodynamic lift, added mass included [N/m]
   BladeSeries moment;     // aerodynamic moment about the elastic axis [N]
+  // With friction dampers only (empty otherwise): the friction force and moment on every blade.
+  BladeSeries friction_lift;    // [N/m]
+  BladeSeries friction_moment;  // [N]
 
   // One blade's history of a series, as a vector.
   static std::vector<double> of_blade(const BladeSeries& series, int blade);
@@ -100,9 +107,19 @@ struct MarchSummary {
   bool cancelled = false;
 };
 
+// What the friction dampers did over the march, per blade; taken at every internal step, so it
+// does not depend on output_every.
+struct FrictionSummary {
+  std::vector<double> dissipated_energy;  // work of the slip forces [J/m]
+  // The limit-cycle amplitude: peak |h| and |alpha| over the last amplitude_window of the run.
+  std::vector<double> peak_h;      // [m]
+  std::vector<double> peak_alpha;  // [rad]
+};
+
 struct MarchResult {
   MarchHistories histories;
   MarchSummary summary;
+  std::optional<FrictionSummary> friction;  // with friction dampers only
 };
 
 // Called with the fraction done (0..1) about every 1% of the steps and at most every ~1 ms of
@@ -115,7 +132,8 @@ using ProgressCallback = std::function<bool(double progress)>;
 long march_internal_steps(const std::vector<BladeProperties>& blades, const FlowConditions& flow,
                           const RotorAeroModel* model, const MarchOptions& options,
                           const std::optional<EngineOrderForcing>& forcing = std::nullopt,
-                          const InterbladeCoupling& interblade = {});
+                          const InterbladeCoupling& interblade = {},
+                          const FrictionDampers& friction = {});
 
 // Throws std::invalid_argument for inconsistent input (sizes, non-positive properties, fits), and
 // InputError naming the field to blame when the march would exceed max_internal_steps or a
@@ -125,6 +143,6 @@ MarchResult march(const std::vector<BladeProperties>& blades, const FlowConditio
                   const MarchOptions& options,
                   const std::optional<EngineOrderForcing>& forcing = std::nullopt,
                   const ProgressCallback& progress = nullptr,
-                  const InterbladeCoupling& interblade = {});
+                  const InterbladeCoupling& interblade = {}, const FrictionDampers& friction = {});
 
 }  // namespace indicial

@@ -1,0 +1,123 @@
+#include "rotor_friction.h"
+
+#include <cmath>
+#include <string>
+
+#include "indicial/input_error.h"
+#include "indicial/interblade_coupling.h"
+
+namespace indicial {
+namespace {
+
+// One value per contact or one for all, each finite and > 0. Returns B values.
+std::vector<double> contact_values(const std::vector<double>& given, const std::string& field,
+                                   int blades) {
+  const int count = static_cast<int>(given.size());
+  if (count != 1 && count != blades) {
+    throw InputError(field, "needs one value for every contact or one value per contact (" +
+                                std::to_string(blades) + "), not " + std::to_string(count));
+  }
+  for (int i = 0; i < count; ++i) {
+    if (!(given[i] > 0.0) || !std::isfinite(given[i])) {
+      throw InputError(count == 1 ? field : field + "/" + std::to_string(i),
+                       "must be finite and > 0");
+    }
+  }
+  return count == blades ? given : std::vector<double>(blades, given[0]);
+}
+
+}  // namespace
+
+std::string FrictionContacts::place_name() const {
+  return place == Place::shroud ? "shroud" : "root";
+}
+
+void validate(const FrictionDampers& friction, int blades) {
+  if (!(friction.amplitude_window > 0.0 && friction.amplitude_window <= 1.0)) {
+    throw InputError("friction/amplitude_window", "must be in (0, 1]");
+  }
+  for (const FrictionContacts& contacts : friction.contacts) {
+    const std::string field = "friction/" + contacts.place_name();
+    contact_values(contacts.slip_force, field + "/slip_force", blades);
+    contact_values(contacts.contact_stiffness, field + "/contact_stiffness", blades);
+  }
+}
+
+namespace detail {
+
+RotorFriction::RotorFriction(const FrictionDampers& friction, int blades,
+                             const FlowConditions& flow)
+    : blades_(blades), stuck_stiffness_(Eigen::MatrixXd::Zero(2 * blades, 2 * blades)) {
+  validate(friction, blades);
+  const double dynamic_pressure = flow.density * flow.velocity * flow.velocity;
+  for (const FrictionContacts& given : friction.contacts) {
+    const std::string field = "friction/" + given.place_name();
+    const std::vector<double> slip =
+        contact_values(given.slip_force, field + "/slip_force", blades);
+    const std::vector<double> stiffness =
+        contact_values(given.contact_stiffness, field + "/contact_stiffness", blades);
+    Contact contact{given.place, given.dof == FrictionContacts::Dof::bending ? 0 : 1, {}};
+    const int d = contact.dof;
+    // Force [N/m or N] per rho U^2 c^(1 + d); stiffness as the blade's (engine_stiffness).
+    const double force_scale = dynamic_pressure * std::pow(flow.chord, 1 + d);
+    InterbladeCoupling springs;
+    for (int n = 0; n < blades; ++n) {
+      contact.elements.emplace_back(slip[n] / force_scale,
+                                    engine_stiffness(stiffness[n], d, d, flow));
+    }
+    if (given.place == FrictionContacts::Place::shroud) {
+      (d == 0 ? springs.bending_stiffness : springs.torsion_stiffness) = stiffness;
+      stuck_stiffness_ += engine_coupling(springs, blades, flow).stiffness;
+    } else {
+      for (int n = 0; n < blades; ++n) {
+        stuck_stiffness_(d * blades + n, d * blades + n) += contact.elements[n].contact_stiffness();
+      }
+    }
+    contacts_.push_back(std::move(contact));
+  }
+}
+
+double RotorFriction::displacement(const Contact& contact, const double* x, int n) const {
+  if (contact.place == FrictionContacts::Place::root) return x[n];
+  return x[n] - x[(n + 1) % blades_];
+}
+
+void RotorFriction::forces(const double* h, const double* a, double* force_h,
+                           double* force_a) const {
+  for (int n = 0; n < blades_; ++n) force_h[n] = force_a[n] = 0.0;
+  for (const Contact& contact : contacts_) {
+    const double* x = contact.dof == 0 ? h : a;
+    double* force = contact.dof == 0 ? force_h : force_a;
+    for (int n = 0; n < blades_; ++n) {
+      const double f = contact.elements[n].force(displacement(contact, x, n));
+      force[n] -= f;
+      if (contact.place == FrictionContacts::Place::shroud) force[(n + 1) % blades_] += f;
+    }
+  }
+}
+
+void RotorFriction::advance(const double* h, const double* a) {
+  for (Contact& contact : contacts_) {
+    const double* x = contact.dof == 0 ? h : a;
+    for (int n = 0; n < blades_; ++n) contact.elements[n].advance(displacement(contact, x, n));
+  }
+}
+
+std::vector<double> RotorFriction::dissipated() const {
+  std::vector<double> energy(blades_, 0.0);
+  for (const Contact& contact : contacts_) {
+    for (int n = 0; n < blades_; ++n) {
+      const double work = contact.elements[n].dissipated();
+      if (contact.place == FrictionContacts::Place::root) {
+        energy[n] += work;
+      } else {
+        energy[n] += 0.5 * work;
+        energy[(n + 1) % blades_] += 0.5 * work;
+      }
+    }
+  }
+  return energy;
+}
+
+}  // namespace detail
+}  // namespace indicial
