@@ -109,11 +109,19 @@ std::vector<BladeDecayTimes> eigen_decay(const JobRequest& job, const MarchHisto
 }  // namespace
 
 DampingReport damping_report(const JobRequest& job, const MarchHistories& result) {
-  const RotorStability stability = rotor_stability(job.structure, job.flow, job.rotor.aerodynamics,
-                                                   job.settings.coupling, job.interblade);
-  const FrequencyDomainDecay bending = frequency_domain_decay(job, SingleDof::bending);
-  const FrequencyDomainDecay torsion = frequency_domain_decay(job, SingleDof::torsion);
-  const std::vector<BladeDecayTimes> eigen = eigen_decay(job, result, stability);
+  // Friction makes the rotor nonlinear: no eigenvalue or frequency-domain decay describes it.
+  const bool linear = job.friction.none();
+  std::optional<RotorStability> stability;
+  if (linear) {
+    stability = rotor_stability(job.structure, job.flow, job.rotor.aerodynamics,
+                                job.settings.coupling, job.interblade);
+  }
+  const FrequencyDomainDecay bending =
+      linear ? frequency_domain_decay(job, SingleDof::bending) : FrequencyDomainDecay{};
+  const FrequencyDomainDecay torsion =
+      linear ? frequency_domain_decay(job, SingleDof::torsion) : FrequencyDomainDecay{};
+  const std::vector<BladeDecayTimes> eigen =
+      linear ? eigen_decay(job, result, *stability) : std::vector<BladeDecayTimes>(result.h.cols());
   nlohmann::json blades = nlohmann::json::array();
   for (int n = 0; n < static_cast<int>(result.h.cols()); ++n) {
     blades.push_back({{"blade", n},
@@ -129,7 +137,7 @@ DampingReport damping_report(const JobRequest& job, const MarchHistories& result
   DampingReport report;
   report.summary = {{"blades", std::move(blades)},
                     {"frequency_domain", {{"bending", bending.which}, {"torsion", torsion.which}}}};
-  report.stability = stability_block(stability, result, report.summary);
+  if (stability) report.stability = stability_block(*stability, result, report.summary);
   return report;
 }
 

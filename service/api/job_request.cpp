@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "damping_summary.h"
+#include "friction_request.h"
 #include "input_errors.h"
 #include "store.h"
 #include "violations.h"
@@ -12,9 +13,10 @@ namespace {
 
 // The top level of a job request.
 ObjectReader job_reader(const nlohmann::json& body) {
-  return ObjectReader(body, "",
-                      {"cascade", "blades", "fit", "fit_id", "flow", "structure", "mistuning",
-                       "coupling", "initial", "time", "aero", "output", "forcing", "options"});
+  return ObjectReader(
+      body, "",
+      {"cascade", "blades", "fit", "fit_id", "flow", "structure", "mistuning", "coupling",
+       "friction", "initial", "time", "aero", "output", "forcing", "options"});
 }
 
 // initial[key]: exactly B numbers, scaled (degrees to radians); missing means zeros.
@@ -31,10 +33,11 @@ std::vector<double> read_initial(const ObjectReader& initial, const char* key, i
 struct MarchShape {
   int blades;
   MarchOptions settings;
+  bool friction = false;  // two more histories per blade
 };
 
 MarchShape read_march_shape(const ObjectReader& request, const Limits& limits) {
-  MarchShape shape{request.integer("blades", 1, limits.max_blades), {}};
+  MarchShape shape{request.integer("blades", 1, limits.max_blades), {}, request.has("friction")};
   const ObjectReader time = request.object("time", {"end", "steps"});
   shape.settings.end_time = time.number("end");
   require(shape.settings.end_time > 0.0, time.pointer_to("end"), "must be > 0");
@@ -63,7 +66,7 @@ MarchShape read_march_shape(const ObjectReader& request, const Limits& limits) {
 
 std::int64_t output_values(const MarchShape& shape) {
   const std::int64_t samples = shape.settings.steps / shape.settings.output_every + 2;
-  return samples * (1 + 4 * static_cast<std::int64_t>(shape.blades));
+  return samples * (1 + (shape.friction ? 6 : 4) * static_cast<std::int64_t>(shape.blades));
 }
 
 // request["initial"]: per-blade displacements and velocities (SI, radians); zeros when absent.
@@ -106,13 +109,14 @@ void check_march_cost(const MarchShape& shape, const Limits& limits) {
 // The rotor within the nondimensional envelope and its march within the internal-step budget,
 // as far as it is known before the fit: exactly for a stored fit, else from the forcing alone.
 void check_march_budget(const MarchShape& shape, const std::vector<BladeProperties>& blades,
-                        const InterbladeCoupling& interblade, const FlowConditions& flow,
+                        const InterbladeCoupling& interblade, const FrictionDampers& friction,
+                        const FlowConditions& flow,
                         const std::optional<EngineOrderForcing>& forcing,
                         const std::optional<RotorAeroModel>& model) {
   check_nondimensional(blades, flow);
   answering_input_errors([&] {
     march_internal_steps(blades, flow, model ? &*model : nullptr, shape.settings, forcing,
-                         interblade);
+                         interblade, friction);
   });
 }
 
@@ -148,10 +152,11 @@ JobRequest read_job_request(const nlohmann::json& body, const Limits& limits, St
   job.flow = read_flow(request);
   job.structure = read_blade_properties(request, shape.blades);
   job.interblade = read_interblade_coupling(request, shape.blades);
+  job.friction = read_friction(request, shape.blades);
   job.initial = read_initial_conditions(request, shape.blades);
   job.forcing = read_forcing(request);
   job.rotor = read_rotor_request(request, limits, store);
-  check_march_budget(shape, job.structure, job.interblade, job.flow, job.forcing,
+  check_march_budget(shape, job.structure, job.interblade, job.friction, job.flow, job.forcing,
                      job.rotor.aerodynamics);
   return job;
 }
@@ -159,8 +164,9 @@ JobRequest read_job_request(const nlohmann::json& body, const Limits& limits, St
 std::optional<nlohmann::json> march_document(const JobRequest& job, const JobProgress& progress) {
   ProgressCallback marching;
   if (progress) marching = [&progress](double done) { return progress(JobPhase::kMarching, done); };
-  const MarchResult result = march(job.structure, job.flow, job.rotor.aerodynamics, job.initial,
-                                   job.settings, job.forcing, marching, job.interblade);
+  const MarchResult result =
+      march(job.structure, job.flow, job.rotor.aerodynamics, job.initial, job.settings, job.forcing,
+            marching, job.interblade, job.friction);
   if (result.summary.cancelled) return std::nullopt;
   if (progress && !progress(JobPhase::kChecking, 1.0)) return std::nullopt;
   const MarchHistories& histories = result.histories;
@@ -173,18 +179,26 @@ std::optional<nlohmann::json> march_document(const JobRequest& job, const JobPro
                       {"alpha_deg", std::move(alpha_deg)},
                       {"lift", MarchHistories::of_blade(histories.lift, n)},
                       {"moment", MarchHistories::of_blade(histories.moment, n)}});
+    if (result.friction) {
+      blades.back()["friction_lift"] = MarchHistories::of_blade(histories.friction_lift, n);
+      blades.back()["friction_moment"] = MarchHistories::of_blade(histories.friction_moment, n);
+    }
   }
   const MarchSummary& summary = result.summary;
   DampingReport report = damping_report(job, histories);
-  return nlohmann::json{{"t", histories.t},
-                        {"blades", std::move(blades)},
-                        {"summary", std::move(report.summary)},
-                        {"stability", std::move(report.stability)},
-                        {"warnings", job.rotor.warnings},
-                        {"timing",
-                         {{"march_seconds", summary.march_seconds},
-                          {"steps", summary.steps},
-                          {"internal_steps", summary.internal_steps}}}};
+  nlohmann::json document{{"t", histories.t},
+                          {"blades", std::move(blades)},
+                          {"summary", std::move(report.summary)},
+                          {"warnings", job.rotor.warnings},
+                          {"timing",
+                           {{"march_seconds", summary.march_seconds},
+                            {"steps", summary.steps},
+                            {"internal_steps", summary.internal_steps}}}};
+  if (!report.stability.is_null()) document["stability"] = std::move(report.stability);
+  if (result.friction) {
+    document["friction"] = friction_document(*result.friction, job.friction.amplitude_window);
+  }
+  return document;
 }
 
 void check_job_request(const nlohmann::json& body, const Limits& limits, const Store* store) {
@@ -194,6 +208,7 @@ void check_job_request(const nlohmann::json& body, const Limits& limits, const S
   std::optional<FlowConditions> flow;
   std::vector<BladeProperties> structure;
   InterbladeCoupling interblade;
+  FrictionDampers friction;
   std::optional<EngineOrderForcing> forcing;
   std::optional<RotorAeroModel> model;
   require_all({[&] {
@@ -204,11 +219,12 @@ void check_job_request(const nlohmann::json& body, const Limits& limits, const S
                [&] {
                  structure = read_blade_properties(request, blades);
                  interblade = read_interblade_coupling(request, blades);
+                 friction = read_friction(request, blades);
                },
                [&] { read_initial_conditions(request, blades); },
                [&] { forcing = read_forcing(request); },
                [&] { model = check_rotor_source(read_rotor_source(request, limits), store); }});
-  check_march_budget(*shape, structure, interblade, *flow, forcing, model);
+  check_march_budget(*shape, structure, interblade, friction, *flow, forcing, model);
 }
 
 std::optional<nlohmann::json> job_result_document(const nlohmann::json& body, const Limits& limits,

@@ -16,6 +16,7 @@ struct JobRequest {
   FlowConditions flow;
   std::vector<BladeProperties> structure;  // per blade, mistuning applied
   InterbladeCoupling interblade;           // "coupling": structural coupling between blades
+  FrictionDampers friction;                // "friction": friction dampers (none when absent)
   InitialConditions initial;               // SI, radians
   MarchOptions settings;
   std::optional<EngineOrderForcing> forcing;
