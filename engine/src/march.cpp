@@ -87,7 +87,6 @@ class RotorMarcher {
   void subtract_coupling(const VectorXcd& z);
   void add_friction(const VectorXcd& z);
   void advance_friction();
-  void summarise_friction();
   void internal_step(bool record_first_stage);
   void record(double s, const VectorXcd& z, const VectorXcd& dz);
   void store_inputs(long step, const VectorXcd& z);
@@ -133,10 +132,7 @@ class RotorMarcher {
   ArrayXcd coupling_stiffness_[2], coupling_damping_[2];
   // Mistuned coupling: blade states [h, alpha, h', alpha'] (4 B) and coupling forces (2 B).
   Eigen::VectorXd blade_states_, coupling_forces_;
-  // Friction: the forces on the blades of the last stage (engine units), the peak displacements
-  // from internal step amplitude_from_ on.
-  std::vector<double> friction_h_, friction_a_, peak_h_, peak_a_;
-  long amplitude_from_ = 0;
+  long amplitude_from_ = 0;  // friction: the first internal step of the amplitude window
 
   MarchResult result_;
 };
@@ -184,11 +180,8 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
   index_lag_inputs();
   for (auto* v : {&blade_h_, &blade_a_, &blade_c_h_, &blade_c_a_}) v->assign(blades_, 0.0);
   if (structure_.coupled) wave_coupling();
-  if (friction_) {
-    for (auto* v : {&friction_h_, &friction_a_, &peak_h_, &peak_a_}) v->assign(blades_, 0.0);
-    const long internal = static_cast<long>(options.steps) * substeps_;
-    amplitude_from_ = internal - static_cast<long>(friction.amplitude_window * internal);
-  }
+  const long internal = static_cast<long>(options.steps) * substeps_;
+  amplitude_from_ = internal - static_cast<long>(friction.amplitude_window * internal);
   if (direct()) {
     input_history_.assign(
         2, Eigen::MatrixXcd::Zero(nl_, static_cast<long>(options.steps) * substeps_ + 1));
@@ -203,10 +196,10 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
 }
 
 int RotorMarcher::choose_substeps(const std::optional<EngineOrderForcing>& forcing) const {
-  const double rate = friction_
-                          ? detail::fastest_rate(structure_, aero_, friction_->stuck_stiffness())
-                          : detail::fastest_rate(structure_, aero_);
-  return detail::budgeted_substeps(rate, flow_, options_, forcing);
+  const Eigen::MatrixXd none;
+  const Eigen::MatrixXd& contacts = friction_ ? friction_->stuck_stiffness() : none;
+  return detail::budgeted_substeps(detail::fastest_rate(structure_, aero_, contacts), flow_,
+                                   options_, forcing);
 }
 
 void RotorMarcher::size_record() {
@@ -339,32 +332,17 @@ void RotorMarcher::subtract_coupling(const VectorXcd& z) {
 void RotorMarcher::add_friction(const VectorXcd& z) {
   transform_.inverse(z.data(), blade_h_.data());
   transform_.inverse(z.data() + nl_, blade_a_.data());
-  friction_->forces(blade_h_.data(), blade_a_.data(), friction_h_.data(), friction_a_.data());
-  transform_.forward(friction_h_.data(), correction_.data());
-  transform_.forward(friction_a_.data(), correction_.data() + nl_);
+  friction_->evaluate(blade_h_.data(), blade_a_.data());
+  transform_.forward(friction_->force_h().data(), correction_.data());
+  transform_.forward(friction_->force_a().data(), correction_.data() + nl_);
   residual_ += correction_;
 }
 
-// The return map of every contact at the end of an internal step, and the peak displacements.
+// The return map of every contact at the end of an internal step (theory.md (5.23)).
 void RotorMarcher::advance_friction() {
   transform_.inverse(z_.data(), blade_h_.data());
   transform_.inverse(z_.data() + nl_, blade_a_.data());
-  friction_->advance(blade_h_.data(), blade_a_.data());
-  if (step_ < amplitude_from_) return;
-  for (int n = 0; n < blades_; ++n) {
-    peak_h_[n] = std::max(peak_h_[n], std::abs(blade_h_[n]));
-    peak_a_[n] = std::max(peak_a_[n], std::abs(blade_a_[n]));
-  }
-}
-
-void RotorMarcher::summarise_friction() {
-  const double c = flow_.chord, u = flow_.velocity;
-  FrictionSummary summary{friction_->dissipated(), peak_h_, peak_a_};
-  for (int n = 0; n < blades_; ++n) {
-    summary.dissipated_energy[n] *= flow_.density * u * u * c * c;
-    summary.peak_h[n] *= c;
-  }
-  result_.friction = std::move(summary);
+  friction_->advance(blade_h_.data(), blade_a_.data(), step_ >= amplitude_from_);
 }
 
 // dz = [H', A', effective mass^-1 (forces - stiffness), lag inputs] at engine time s.
@@ -454,8 +432,8 @@ void RotorMarcher::record(double s, const VectorXcd& z, const VectorXcd& dz) {
   }
   if (friction_) {
     for (int n = 0; n < blades_; ++n) {
-      out.friction_lift(row, n) = q * friction_h_[n];
-      out.friction_moment(row, n) = q * c * friction_a_[n];
+      out.friction_lift(row, n) = q * friction_->force_h()[n];
+      out.friction_moment(row, n) = q * c * friction_->force_a()[n];
     }
   }
 }
@@ -516,7 +494,7 @@ MarchResult RotorMarcher::run(const ProgressCallback& progress) {
     for (BladeSeries* series : {&out.friction_lift, &out.friction_moment}) {
       series->conservativeResize(sample_, blades_);
     }
-    summarise_friction();
+    result_.friction = friction_->summary(flow_);
   }
   check_finite();
   summary.march_seconds =

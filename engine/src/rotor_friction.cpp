@@ -1,5 +1,6 @@
 #include "rotor_friction.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -47,7 +48,12 @@ namespace detail {
 
 RotorFriction::RotorFriction(const FrictionDampers& friction, int blades,
                              const FlowConditions& flow)
-    : blades_(blades), stuck_stiffness_(Eigen::MatrixXd::Zero(2 * blades, 2 * blades)) {
+    : blades_(blades),
+      stuck_stiffness_(Eigen::MatrixXd::Zero(2 * blades, 2 * blades)),
+      force_h_(blades, 0.0),
+      force_a_(blades, 0.0),
+      peak_h_(blades, 0.0),
+      peak_a_(blades, 0.0) {
   validate(friction, blades);
   const double dynamic_pressure = flow.density * flow.velocity * flow.velocity;
   for (const FrictionContacts& given : friction.contacts) {
@@ -82,12 +88,11 @@ double RotorFriction::displacement(const Contact& contact, const double* x, int 
   return x[n] - x[(n + 1) % blades_];
 }
 
-void RotorFriction::forces(const double* h, const double* a, double* force_h,
-                           double* force_a) const {
-  for (int n = 0; n < blades_; ++n) force_h[n] = force_a[n] = 0.0;
+void RotorFriction::evaluate(const double* h, const double* a) {
+  for (int n = 0; n < blades_; ++n) force_h_[n] = force_a_[n] = 0.0;
   for (const Contact& contact : contacts_) {
     const double* x = contact.dof == 0 ? h : a;
-    double* force = contact.dof == 0 ? force_h : force_a;
+    std::vector<double>& force = contact.dof == 0 ? force_h_ : force_a_;
     for (int n = 0; n < blades_; ++n) {
       const double f = contact.elements[n].force(displacement(contact, x, n));
       force[n] -= f;
@@ -96,14 +101,19 @@ void RotorFriction::forces(const double* h, const double* a, double* force_h,
   }
 }
 
-void RotorFriction::advance(const double* h, const double* a) {
+void RotorFriction::advance(const double* h, const double* a, bool in_amplitude_window) {
   for (Contact& contact : contacts_) {
     const double* x = contact.dof == 0 ? h : a;
     for (int n = 0; n < blades_; ++n) contact.elements[n].advance(displacement(contact, x, n));
   }
+  if (!in_amplitude_window) return;
+  for (int n = 0; n < blades_; ++n) {
+    peak_h_[n] = std::max(peak_h_[n], std::abs(h[n]));
+    peak_a_[n] = std::max(peak_a_[n], std::abs(a[n]));
+  }
 }
 
-std::vector<double> RotorFriction::dissipated() const {
+FrictionSummary RotorFriction::summary(const FlowConditions& flow) const {
   std::vector<double> energy(blades_, 0.0);
   for (const Contact& contact : contacts_) {
     for (int n = 0; n < blades_; ++n) {
@@ -116,7 +126,14 @@ std::vector<double> RotorFriction::dissipated() const {
       }
     }
   }
-  return energy;
+  // Energy per rho U^2 c^2 [J/m], H = h / c.
+  const double c = flow.chord, u = flow.velocity;
+  FrictionSummary summary{energy, peak_h_, peak_a_};
+  for (int n = 0; n < blades_; ++n) {
+    summary.dissipated_energy[n] *= flow.density * u * u * c * c;
+    summary.peak_h[n] *= c;
+  }
+  return summary;
 }
 
 }  // namespace detail

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "indicial/friction_damper.h"
+#include "indicial/march.h"
 #include "indicial/structure.h"
 
 namespace indicial::detail {
@@ -17,17 +18,21 @@ class RotorFriction {
   // Validates the contacts (validate(FrictionDampers, int)) and scales them to engine units.
   RotorFriction(const FrictionDampers& friction, int blades, const FlowConditions& flow);
 
-  // The friction force on every blade at displacements h, a (B values each), sliders held.
-  void forces(const double* h, const double* a, double* force_h, double* force_a) const;
-  // Ends an internal step at displacements h, a: the return map of every contact.
-  void advance(const double* h, const double* a);
+  // The friction force on every blade at displacements h, a (B values each), sliders held, into
+  // force_h(), force_a().
+  void evaluate(const double* h, const double* a);
+  const std::vector<double>& force_h() const { return force_h_; }
+  const std::vector<double>& force_a() const { return force_a_; }
+  // Ends an internal step at displacements h, a: the return map of every contact; the peak
+  // displacements grow to h, a when `in_amplitude_window`.
+  void advance(const double* h, const double* a, bool in_amplitude_window);
 
   // The stiffness of every contact stuck, 2B x 2B over [H_0.., A_0..]: the fastest the friction
   // can make the rotor, for the step control.
   const Eigen::MatrixXd& stuck_stiffness() const { return stuck_stiffness_; }
-  // Per blade the work the slip forces have done (engine units, energy per rho U^2 c^2): a root
-  // contact's to its blade, half a shroud contact's to each of its two blades.
-  std::vector<double> dissipated() const;
+  // Per blade the work the slip forces have done (a root contact's to its blade, half a shroud
+  // contact's to each of its two blades) and the peak displacements, in SI.
+  FrictionSummary summary(const FlowConditions& flow) const;
 
  private:
   struct Contact {
@@ -41,6 +46,7 @@ class RotorFriction {
   int blades_;
   std::vector<Contact> contacts_;
   Eigen::MatrixXd stuck_stiffness_;
+  std::vector<double> force_h_, force_a_, peak_h_, peak_a_;
 };
 
 }  // namespace indicial::detail

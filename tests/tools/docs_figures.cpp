@@ -89,9 +89,10 @@ void damping_table() {
 
 void reference_run_figures(const std::string& folder) {
   const service::Limits limits;
-  for (const char* name : {"blade0_stagger30", "blade0_stagger0", "blade0_pitch2",
-                           "blade0_torsion_x4", "mistuned_rotor", "forced_response_eo1",
-                           "damping_bending_ibpa180", "damping_torsion_ibpa180"}) {
+  for (const char* name :
+       {"blade0_stagger30", "blade0_stagger0", "blade0_pitch2", "blade0_torsion_x4",
+        "mistuned_rotor", "forced_response_eo1", "damping_bending_ibpa180",
+        "damping_torsion_ibpa180", "friction_damped_rotor"}) {
     const auto result = service::job_result_document(example(name), limits, nullptr, nullptr);
     write(folder + "/" + name + ".svg", service::job_plot_svg(*result, example(name)));
   }
