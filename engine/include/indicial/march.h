@@ -17,9 +17,8 @@
 // Integrator: exponential fourth-order Runge-Kutta (ETDRK4): classical RK4 for the blade states,
 // the lag states' decay y' = -mu y integrated exactly, so that no decay rate limits the step.
 // Step control: each requested step is cut into the fewest equal substeps that resolve the
-// fastest structural or aeroelastic rate of the model, friction contacts stuck (about 21 substeps
-// per period); the record holds the requested steps only, so it does not depend on how often
-// output is taken.
+// fastest rate of the model, friction contacts stuck (about 21 substeps per period); the record
+// holds the requested steps only, so it does not depend on how often output is taken.
 //
 // Start of motion: the flow is steady around the blades held at their initial displacements,
 // so at s = 0 the bending lag states are 0 and the pitching ones at their steady values
