@@ -22,6 +22,7 @@
 #include "service_limits.h"
 #include "stability_request.h"
 #include "store.h"
+#include "sweep_command.h"
 
 namespace indicial::service {
 namespace {
@@ -98,6 +99,7 @@ void print_usage(std::ostream& out) {
          "                       [--computations-per-token N]] [--cors-origin ORIGIN]...\n"
          "                      [--tls-cert FILE --tls-key FILE]\n"
          "       indicial healthcheck [--url URL]\n"
+         "       indicial sweep [plan|run|merge] ... (indicial sweep --help)\n"
          "       indicial <command> [--input FILE] [--db PATH]\n"
          "commands (request JSON on stdin or --input, response JSON on stdout):\n";
   for (const auto& [name, unused] : document_commands()) out << "  " << name << "\n";
@@ -137,6 +139,7 @@ int run_command_line(int argc, char** argv) {
   }
   const std::string name = argv[1];
   if (name == "serve") return run_serve(std::vector<std::string>(argv + 2, argv + argc));
+  if (name == "sweep") return run_sweep_command(std::vector<std::string>(argv + 2, argv + argc));
   if (name == "healthcheck")
     return run_healthcheck(std::vector<std::string>(argv + 2, argv + argc));
   const auto command = document_commands().find(name);

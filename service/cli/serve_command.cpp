@@ -18,6 +18,7 @@
 
 #include "access_tokens.h"
 #include "app.h"
+#include "command_flags.h"
 #include "database_lock.h"
 #include "http_server.h"
 
@@ -25,37 +26,6 @@ namespace indicial::service {
 namespace {
 
 constexpr std::chrono::seconds kHealthcheckTimeout{2};
-
-std::string environment_or(const char* variable, const std::string& fallback) {
-  const char* value = std::getenv(variable);
-  return value != nullptr && *value != '\0' ? std::string(value) : fallback;
-}
-
-using Flags = std::multimap<std::string, std::string>;
-
-// `--flag value` pairs, each flag one of `known`, and value-less `switches` (kept with the value
-// ""); a flag may be repeated. nullopt (with a message) otherwise.
-std::optional<Flags> parse_flags(const std::string& command, const std::vector<std::string>& args,
-                                 const std::vector<std::string>& known,
-                                 const std::vector<std::string>& switches = {}) {
-  Flags flags;
-  const auto listed = [](const std::vector<std::string>& names, const std::string& name) {
-    return std::find(names.begin(), names.end(), name) != names.end();
-  };
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (listed(switches, args[i])) {
-      flags.emplace(args[i], "");
-      continue;
-    }
-    if (!listed(known, args[i]) || i + 1 >= args.size()) {
-      std::cerr << "indicial " << command << ": unknown or incomplete option '" << args[i] << "'\n";
-      return std::nullopt;
-    }
-    flags.emplace(args[i], args[i + 1]);
-    ++i;
-  }
-  return flags;
-}
 
 // The values of a flag given as a comma-separated list, e.g. in an environment variable.
 std::vector<std::string> comma_list(const std::string& text) {
