@@ -10,6 +10,7 @@ tools/check-format.sh
 rm -rf build
 tools/build.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)"
+tests/sweeps/run_cluster_sweep_test.sh
 tests/clients/run_client_tests.sh
 tests/browser/run_browser_tests.sh
 LOAD_SECONDS="${LOAD_SECONDS:-20}" SLOWLORIS_SECONDS="${SLOWLORIS_SECONDS:-12}" tools/load.sh

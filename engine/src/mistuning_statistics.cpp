@@ -47,8 +47,9 @@ Proportion wilson_interval(int count, int n) {
   const double centre = p + z2 / (2.0 * n);
   const double half = kNormal975 * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
   const double denominator = 1.0 + z2 / n;
-  return {count, p, std::max(0.0, (centre - half) / denominator),
-          std::min(1.0, (centre + half) / denominator)};
+  // At count 0 (n) the lower (upper) end is 0 (1) exactly, not its rounded difference.
+  return {count, p, count == 0 ? 0.0 : (centre - half) / denominator,
+          count == n ? 1.0 : (centre + half) / denominator};
 }
 
 SweepStatistics sweep_statistics(std::vector<SweepSample> samples, int blades) {

@@ -23,8 +23,8 @@ JOB_COMPLETION_INDEX=1 "$indicial" sweep run --plan "$work/plan" &
 second=$!
 SLURM_ARRAY_TASK_ID=3 "$indicial" sweep run --plan "$work/plan" &
 third=$!
-sleep 0.3
-kill -KILL "$victim" 2>/dev/null || true
+sleep 0.1
+if kill -KILL "$victim" 2>/dev/null; then killed="killed mid-run"; else killed="finished before the kill"; fi
 wait "$victim" 2>/dev/null || true
 wait "$first" "$second" "$third"
 # Should the victim have finished before the kill, its output is removed: it has not run.
@@ -45,4 +45,4 @@ cmp -s "$work/task-0.before" "$work/plan/task-0.json" || fail "re-running task 0
 
 "$indicial" sweep merge --plan "$work/plan" --out "$work/merged.json"
 cmp "$work/in_process.json" "$work/merged.json" || fail "merged statistics differ from the in-process sweep"
-echo "cluster sweep test: 4 tasks, one killed and re-run; merge identical to the in-process sweep"
+echo "cluster sweep test: 4 tasks in parallel, task 2 $killed and re-run; merge identical to the in-process sweep"
