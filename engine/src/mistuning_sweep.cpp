@@ -1,8 +1,10 @@
 #include "indicial/mistuning_sweep.h"
 
+#include <limits>
 #include <string>
 
 #include "indicial/input_error.h"
+#include "rotor_structure.h"
 
 namespace indicial {
 namespace {
@@ -24,6 +26,26 @@ void require_pattern_list(const std::vector<double>& deviations, int blades, int
   for (double d : deviations) {
     if (!(d > -1.0 && d < 1e3)) throw InputError(field, "every deviation must lie in (-1, 1000)");
   }
+}
+
+// The stability verdict of a sample's rotor: per IBPA when its waves are independent, else from
+// the dense solve of every mode of the whole rotor. (The shift-invert search of rotor_stability
+// missed the least-damped mode of 39 of 40 rotors of B = 24 blades with random frequency
+// mistuning of 2 %: it converged on torsion modes near its shift and never found the lightly
+// damped bending modes 5 Hz above.)
+RotorStability sample_stability(const std::vector<BladeProperties>& blades,
+                                const MistuningSweep& sweep, const RotorAeroModel& model) {
+  if (!detail::RotorStructure(blades, sweep.flow, sweep.blades, sweep.interblade).mistuned())
+    return rotor_stability(blades, sweep.flow, model, sweep.coupling, sweep.interblade);
+  const LeastDampedModes dense =
+      least_damped_modes(blades, sweep.flow, model, sweep.coupling, 1,
+                         std::numeric_limits<int>::max(), sweep.interblade);
+  RotorStability stability;
+  stability.mistuned = true;
+  stability.least_damped = dense.modes.front();
+  stability.modes_examined = static_cast<int>(dense.modes.size());
+  stability.stable = stability.least_damped.mode.damping_ratio > 0.0;
+  return stability;
 }
 
 }  // namespace
@@ -58,8 +80,7 @@ void validate(const MistuningSweep& sweep) {
 
 TunedReference tuned_reference(const MistuningSweep& sweep, const RotorAeroModel& model) {
   const std::vector<BladeProperties> tuned(sweep.blades, sweep.nominal);
-  TunedReference reference{
-      rotor_stability(tuned, sweep.flow, model, sweep.coupling, sweep.interblade), std::nullopt};
+  TunedReference reference{sample_stability(tuned, sweep, model), std::nullopt};
   if (sweep.forced) {
     ForcedResponseOptions options = sweep.forced->options;
     options.coupling = sweep.coupling;
@@ -86,8 +107,7 @@ SweepSample run_sample(const MistuningSweep& sweep, const RotorAeroModel& model,
                        const TunedReference& tuned, int index) {
   const std::vector<BladeProperties> blades =
       mistuned_blades(sweep.nominal, sweep.blades, sweep.pattern(index));
-  const RotorStability stability =
-      rotor_stability(blades, sweep.flow, model, sweep.coupling, sweep.interblade);
+  const RotorStability stability = sample_stability(blades, sweep, model);
   SweepSample sample;
   sample.index = index;
   sample.seed = sweep.patterns.empty() ? sample_seed(sweep.distribution.seed, index) : 0;

@@ -125,9 +125,6 @@ MistuningSweepRequest read_mistuning_sweep_request(const nlohmann::json& body,
                  request.has("forcing") ? "/frequency" : "/forcing",
                  "a forced response needs both forcing and frequency");
          if (!request.has("forcing")) return;
-         require(blades <= kMaxMistunedForcedBlades, "/blades",
-                 "the mistuned rotor's forced response is limited to " +
-                     std::to_string(kMaxMistunedForcedBlades) + " blades");
          SweepForcing forced;
          forced.forcing = read_engine_order_forcing(request, false);
          require(forced.forcing.lift_amplitude != 0.0 || forced.forcing.moment_amplitude != 0.0,
@@ -137,8 +134,9 @@ MistuningSweepRequest read_mistuning_sweep_request(const nlohmann::json& body,
          sweep.forced = forced;
        },
        [&] {
-         require(blades <= 128, "/blades",
-                 "the mistuned rotor's eigen-analysis is limited to 128 blades");
+         require(blades <= kMaxSweepBlades, "/blades",
+                 "a sweep's mistuned rotors are limited to " + std::to_string(kMaxSweepBlades) +
+                     " blades (every sample is a dense eigen-solve of the whole rotor)");
        },
        [&] { parsed.rotor = read_rotor_source(request, limits); }});
   check_nondimensional({sweep.nominal}, sweep.flow);

@@ -13,8 +13,10 @@
 
 namespace indicial::service {
 
-// The most samples one sweep may have.
+// The most samples one sweep may have, and the most blades (each sample's stability is a dense
+// eigen-solve of the whole rotor, O(B^3): 0.3 s at B = 24, 9 s at B = 64).
 inline constexpr int kMaxSweepSamples = 1000000;
+inline constexpr int kMaxSweepBlades = 48;
 
 struct MistuningSweepRequest {
   RotorSource rotor;

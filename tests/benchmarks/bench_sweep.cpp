@@ -1,6 +1,7 @@
 // Cost of a mistuning sweep's stability analyses: a B = 24 rotor of the reference blade (fit 2
-// poles per coefficient), frequencies mistuned with sigma = 2 %, 1000 seeded samples, each the
-// least-damped mode of the whole mistuned rotor. Prints the median CPU time of 3 sweeps, per
+// poles per coefficient), frequencies mistuned with sigma = 2 %, each sample the least-damped
+// mode of the dense eigen-solve of the whole mistuned rotor. 100 seeded samples (a 1000-sample
+// sweep is ten times as long: the samples cost the same), median CPU time of 3 sweeps, per
 // sample, and the statistics (not a test).
 #include <cstdio>
 
@@ -11,7 +12,7 @@
 using namespace indicial;
 
 int main() {
-  const int blades = 24, samples = 1000;
+  const int blades = 24, samples = 100;
   const Cascade cascade{30.0 * kPi / 180.0, 1.0, 0.5};
   CascadeFitOptions settings;
   settings.rational.poles = 2;

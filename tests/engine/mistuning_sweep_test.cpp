@@ -114,6 +114,19 @@ TEST_CASE("a frequency deviation scales both in-vacuum frequencies by 1 + d", "[
   CHECK(heavy.second_hz == Approx(nominal.second_hz / std::sqrt(1.2)).epsilon(1e-12));
 }
 
+TEST_CASE("a sample's least damping is the least of every mode of the whole rotor",
+          "[mistuning]") {
+  // B = 24: more states than rotor_stability solves densely (its search is not used here).
+  const MistuningSweep sweep = frequency_sweep(24, 0.02, 1);
+  const RotorAeroModel model = rotor_model(24, synthetic_model);
+  const SweepSample sample = run_sample(sweep, model, tuned_reference(sweep, model), 0);
+  double least = INFINITY;
+  for (const AeroelasticMode& mode :
+       rotor_modes(mistuned_blades(sweep.nominal, 24, sweep.pattern(0)), sweep.flow, model))
+    least = std::min(least, mode.damping_ratio);
+  CHECK(sample.least_damping_ratio == least);
+}
+
 TEST_CASE("the statistics do not depend on how the samples are grouped", "[mistuning]") {
   MistuningSweep sweep = frequency_sweep(4, 0.03, 12);
   sweep.forced = lift_forcing();
