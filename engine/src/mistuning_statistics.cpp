@@ -26,7 +26,8 @@ SampleDistribution distribution_of(const std::vector<double>& values) {
   result.min = *low;
   result.max = *high;
   result.min_index = static_cast<int>(low - values.begin());
-  result.max_index = static_cast<int>(std::find(values.begin(), values.end(), *high) - values.begin());
+  result.max_index =
+      static_cast<int>(std::find(values.begin(), values.end(), *high) - values.begin());
   std::vector<double> sorted = values;
   std::sort(sorted.begin(), sorted.end());
   for (double q : kSweepQuantiles) {

@@ -98,8 +98,8 @@ bool SweepSample::operator==(const SweepSample& other) const {
   };
   return index == other.index && seed == other.seed &&
          least_damping_ratio == other.least_damping_ratio &&
-         least_damped_frequency_hz == other.least_damped_frequency_hz &&
-         flutter == other.flutter && magnification.has_value() == other.magnification.has_value() &&
+         least_damped_frequency_hz == other.least_damped_frequency_hz && flutter == other.flutter &&
+         magnification.has_value() == other.magnification.has_value() &&
          (!magnification || same_magnification(*magnification, *other.magnification));
 }
 
@@ -117,8 +117,8 @@ SweepSample run_sample(const MistuningSweep& sweep, const RotorAeroModel& model,
   if (sweep.forced && tuned.forced) {
     ForcedResponseOptions options = sweep.forced->options;
     options.coupling = sweep.coupling;
-    const ForcedResponse response =
-        forced_response(blades, sweep.flow, model, sweep.forced->forcing, options, sweep.interblade);
+    const ForcedResponse response = forced_response(
+        blades, sweep.flow, model, sweep.forced->forcing, options, sweep.interblade);
     sample.magnification = amplitude_magnification(response, *tuned.forced);
   }
   return sample;

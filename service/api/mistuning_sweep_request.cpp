@@ -21,8 +21,8 @@ std::vector<std::vector<double>*> lists_of(MistuningPattern& pattern) {
 }
 
 MistuningPattern read_pattern(const nlohmann::json& value, const std::string& pointer) {
-  const ObjectReader entry(value, pointer, {"frequency", "bending_stiffness", "torsion_stiffness",
-                                            "mass"});
+  const ObjectReader entry(value, pointer,
+                           {"frequency", "bending_stiffness", "torsion_stiffness", "mass"});
   MistuningPattern pattern;
   const std::vector<std::vector<double>*> lists = lists_of(pattern);
   for (int p = 0; p < 4; ++p) {
@@ -33,8 +33,8 @@ MistuningPattern read_pattern(const nlohmann::json& value, const std::string& po
 
 // request["distribution"]: {"seed", "samples", "standard_deviation": {...}} or {"patterns"}.
 void read_distribution(const ObjectReader& request, MistuningSweep& sweep) {
-  const ObjectReader distribution = request.object(
-      "distribution", {"seed", "samples", "standard_deviation", "patterns"});
+  const ObjectReader distribution =
+      request.object("distribution", {"seed", "samples", "standard_deviation", "patterns"});
   if (distribution.has("patterns")) {
     require(!distribution.has("samples") && !distribution.has("standard_deviation") &&
                 !distribution.has("seed"),
@@ -67,9 +67,12 @@ nlohmann::json distribution_json(const SampleDistribution& d) {
     const int percent = static_cast<int>(kSweepQuantiles[q] * 100.0 + 0.5);
     quantiles[(percent < 10 ? "q0" : "q") + std::to_string(percent)] = d.quantiles[q];
   }
-  return {{"mean", d.mean},         {"standard_deviation", d.standard_deviation},
-          {"min", d.min},           {"max", d.max},
-          {"min_sample", d.min_index}, {"max_sample", d.max_index},
+  return {{"mean", d.mean},
+          {"standard_deviation", d.standard_deviation},
+          {"min", d.min},
+          {"max", d.max},
+          {"min_sample", d.min_index},
+          {"max_sample", d.max_index},
           {"quantiles", quantiles}};
 }
 
@@ -86,8 +89,7 @@ nlohmann::json pattern_json(const MistuningPattern& pattern) {
 // The blades of a pattern as a stability request's "mistuning" list.
 nlohmann::json mistuning_json(const MistuningSweep& sweep, const MistuningPattern& pattern) {
   nlohmann::json list = nlohmann::json::array();
-  const std::vector<BladeProperties> blades =
-      mistuned_blades(sweep.nominal, sweep.blades, pattern);
+  const std::vector<BladeProperties> blades = mistuned_blades(sweep.nominal, sweep.blades, pattern);
   for (int n = 0; n < sweep.blades; ++n) {
     list.push_back({{"blade", n},
                     {"mass", blades[n].mass},
@@ -103,8 +105,8 @@ nlohmann::json mistuning_json(const MistuningSweep& sweep, const MistuningPatter
 MistuningSweepRequest read_mistuning_sweep_request(const nlohmann::json& body,
                                                    const Limits& limits) {
   const ObjectReader request(body, "",
-                             {"cascade", "blades", "fit", "fit_id", "flow", "structure",
-                              "coupling", "aero", "distribution", "forcing", "frequency"});
+                             {"cascade", "blades", "fit", "fit_id", "flow", "structure", "coupling",
+                              "aero", "distribution", "forcing", "frequency"});
   const int blades = request.integer("blades", 1, limits.max_blades);
   MistuningSweepRequest parsed;
   MistuningSweep& sweep = parsed.sweep;
@@ -129,8 +131,8 @@ MistuningSweepRequest read_mistuning_sweep_request(const nlohmann::json& body,
          forced.forcing = read_engine_order_forcing(request, false);
          require(forced.forcing.lift_amplitude != 0.0 || forced.forcing.moment_amplitude != 0.0,
                  "/forcing", "needs a lift_amplitude or a moment_amplitude other than 0");
-         forced.options.frequencies_hz = read_sweep(request, "frequency", "frequencies", "Hz",
-                                                    kMaxForcedResponseFrequencies);
+         forced.options.frequencies_hz =
+             read_sweep(request, "frequency", "frequencies", "Hz", kMaxForcedResponseFrequencies);
          sweep.forced = forced;
        },
        [&] {
@@ -167,10 +169,9 @@ SweepSample sample_from_json(const nlohmann::json& record) {
   sample.flutter = record.at("flutter").get<bool>();
   const nlohmann::json& m = record.at("magnification");
   if (!m.is_null()) {
-    sample.magnification = AmplitudeMagnification{m.at("h").get<double>(),
-                                                  m.at("alpha").get<double>(),
-                                                  m.at("h_blade").get<int>(),
-                                                  m.at("alpha_blade").get<int>()};
+    sample.magnification =
+        AmplitudeMagnification{m.at("h").get<double>(), m.at("alpha").get<double>(),
+                               m.at("h_blade").get<int>(), m.at("alpha_blade").get<int>()};
   }
   return sample;
 }
@@ -187,13 +188,12 @@ nlohmann::json sweep_statistics_json(const MistuningSweep& sweep, const nlohmann
                                      const nlohmann::json& warnings) {
   nlohmann::json magnification = nullptr;
   if (statistics.magnification_h) {
-    magnification = {
-        {"h", distribution_json(*statistics.magnification_h)},
-        {"alpha", distribution_json(*statistics.magnification_alpha)},
-        {"whitehead_bound", statistics.whitehead_bound},
-        {"within_whitehead_bound",
-         statistics.magnification_h->max <= statistics.whitehead_bound &&
-             statistics.magnification_alpha->max <= statistics.whitehead_bound}};
+    magnification = {{"h", distribution_json(*statistics.magnification_h)},
+                     {"alpha", distribution_json(*statistics.magnification_alpha)},
+                     {"whitehead_bound", statistics.whitehead_bound},
+                     {"within_whitehead_bound",
+                      statistics.magnification_h->max <= statistics.whitehead_bound &&
+                          statistics.magnification_alpha->max <= statistics.whitehead_bound}};
   }
   const int worst = statistics.worst_index;
   const MistuningPattern pattern = sweep.pattern(worst);

@@ -35,9 +35,9 @@ SweepSample sample_from_json(const nlohmann::json& record);
 // The tuned rotor's least-damped mode: least_damping_ratio, least_damped_frequency_hz, flutter.
 nlohmann::json tuned_json(const TunedReference& tuned);
 
-// The statistics document: the tuned rotor (tuned_json), the distributions, the probability of flutter, the
-// magnification against Whitehead's bound and the worst sample with its pattern and the
-// "mistuning" list that reproduces it in a stability request.
+// The statistics document: the tuned rotor (tuned_json), the distributions, the probability of
+// flutter, the magnification against Whitehead's bound and the worst sample with its pattern and
+// the "mistuning" list that reproduces it in a stability request.
 nlohmann::json sweep_statistics_json(const MistuningSweep& sweep, const nlohmann::json& tuned,
                                      const SweepStatistics& statistics,
                                      const nlohmann::json& warnings);

@@ -52,8 +52,7 @@ nlohmann::json sweep_task_document(const nlohmann::json& plan, int task, const L
   require(task >= 0 && task < tasks, "/task",
           "must lie in 0.." + std::to_string(tasks - 1) + " (the plan's tasks)");
   return answering_input_errors([&] {
-    const MistuningSweepRequest request =
-        read_mistuning_sweep_request(plan.at("request"), limits);
+    const MistuningSweepRequest request = read_mistuning_sweep_request(plan.at("request"), limits);
     const RotorRequest rotor = resolve_rotor(request.rotor, store);
     const TunedReference tuned = tuned_reference(request.sweep, rotor.aerodynamics);
     const SampleRange range = task_samples(request.sweep.sample_count(), tasks, task);
@@ -105,8 +104,7 @@ nlohmann::json merge_sweep_tasks(const nlohmann::json& plan,
     }
   }
   const SweepStatistics statistics = sweep_statistics(std::move(samples), request.sweep.blades);
-  return sweep_statistics_json(request.sweep, first.at("tuned"), statistics,
-                               first.at("warnings"));
+  return sweep_statistics_json(request.sweep, first.at("tuned"), statistics, first.at("warnings"));
 }
 
 }  // namespace indicial::service

@@ -1,5 +1,7 @@
 #include "sweep_command.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -7,7 +9,6 @@
 #include <memory>
 #include <optional>
 #include <sstream>
-#include <unistd.h>
 
 #include "command_flags.h"
 #include "json_reader.h"
@@ -70,8 +71,9 @@ fs::path task_path(const fs::path& plan, int task) {
 
 // --task, else JOB_COMPLETION_INDEX (Kubernetes Indexed Job), else SLURM_ARRAY_TASK_ID.
 std::optional<int> task_index(const Flags& flags) {
-  std::string text = flag_of(flags, "--task").value_or(
-      environment_or("JOB_COMPLETION_INDEX", environment_or("SLURM_ARRAY_TASK_ID", "")));
+  std::string text = flag_of(flags, "--task")
+                         .value_or(environment_or("JOB_COMPLETION_INDEX",
+                                                  environment_or("SLURM_ARRAY_TASK_ID", "")));
   if (text.empty()) return std::nullopt;
   std::size_t used = 0;
   int index = -1;
@@ -177,11 +179,10 @@ int run_sweep_command(const std::vector<std::string>& args) {
   const bool stepped = step == "plan" || step == "run" || step == "merge";
   const std::vector<std::string> rest(args.begin() + (stepped ? 1 : 0), args.end());
   const std::string command = stepped ? "sweep " + step : "sweep";
-  const auto flags =
-      step == "plan"    ? parse_flags(command, rest, {"--input", "--tasks", "--out"})
-      : step == "run"   ? parse_flags(command, rest, {"--plan", "--task", "--db"})
-      : step == "merge" ? parse_flags(command, rest, {"--plan", "--out"})
-                        : parse_flags(command, rest, {"--input", "--db", "--out"});
+  const auto flags = step == "plan"    ? parse_flags(command, rest, {"--input", "--tasks", "--out"})
+                     : step == "run"   ? parse_flags(command, rest, {"--plan", "--task", "--db"})
+                     : step == "merge" ? parse_flags(command, rest, {"--plan", "--out"})
+                                       : parse_flags(command, rest, {"--input", "--db", "--out"});
   if (!flags) return 2;
   try {
     if (step == "plan") return plan(*flags);

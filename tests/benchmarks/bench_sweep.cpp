@@ -27,12 +27,12 @@ int main() {
   SweepOutcome outcome;
   const double seconds = median_cpu_seconds(3, [&] { outcome = run_sweep(sweep, model); });
   const SweepStatistics& s = outcome.statistics;
-  std::printf("B = %d, %d samples: %.2f s CPU (median of 3), %.2f ms per sample\n", blades,
-              samples, seconds, 1e3 * seconds / samples);
-  std::printf("tuned least damping ratio %.6g; mistuned mean %.6g, std %.3g, min %.6g (sample "
-              "%d), max %.6g; flutter %d of %d [%.4f, %.4f]\n",
-              outcome.tuned.stability.least_damped.mode.damping_ratio, s.least_damping_ratio.mean,
-              s.least_damping_ratio.standard_deviation, s.least_damping_ratio.min, s.worst_index,
-              s.least_damping_ratio.max, s.flutter.count, s.samples, s.flutter.lower,
-              s.flutter.upper);
+  std::printf("B = %d, %d samples: %.2f s CPU (median of 3), %.2f ms per sample\n", blades, samples,
+              seconds, 1e3 * seconds / samples);
+  std::printf(
+      "tuned least damping ratio %.6g; mistuned mean %.6g, std %.3g, min %.6g (sample "
+      "%d), max %.6g; flutter %d of %d [%.4f, %.4f]\n",
+      outcome.tuned.stability.least_damped.mode.damping_ratio, s.least_damping_ratio.mean,
+      s.least_damping_ratio.standard_deviation, s.least_damping_ratio.min, s.worst_index,
+      s.least_damping_ratio.max, s.flutter.count, s.samples, s.flutter.lower, s.flutter.upper);
 }

@@ -114,8 +114,7 @@ TEST_CASE("a frequency deviation scales both in-vacuum frequencies by 1 + d", "[
   CHECK(heavy.second_hz == Approx(nominal.second_hz / std::sqrt(1.2)).epsilon(1e-12));
 }
 
-TEST_CASE("a sample's least damping is the least of every mode of the whole rotor",
-          "[mistuning]") {
+TEST_CASE("a sample's least damping is the least of every mode of the whole rotor", "[mistuning]") {
   // B = 24: more states than rotor_stability solves densely (its search is not used here).
   const MistuningSweep sweep = frequency_sweep(24, 0.02, 1);
   const RotorAeroModel model = rotor_model(24, synthetic_model);
@@ -149,8 +148,7 @@ TEST_CASE("the statistics do not depend on how the samples are grouped", "[mistu
   double sum = 0.0;
   for (const SweepSample& s : outcome.samples) sum += s.least_damping_ratio;
   CHECK(direct.least_damping_ratio.mean == Approx(sum / 12).epsilon(1e-14));
-  CHECK(direct.least_damping_ratio.min ==
-        outcome.samples[direct.worst_index].least_damping_ratio);
+  CHECK(direct.least_damping_ratio.min == outcome.samples[direct.worst_index].least_damping_ratio);
   // A missing or repeated sample is refused.
   regrouped.pop_back();
   CHECK_THROWS_AS(sweep_statistics(regrouped, 4), std::invalid_argument);

@@ -2,11 +2,12 @@
 // shipped example reads; bad input is refused at the field's pointer; the plan covers every
 // sample once; merge names the tasks without output, refuses outputs of another plan, and reduces
 // the records of any task files to the document of the same records reduced in one process.
+#include "mistuning_sweep_request.h"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
 
-#include "mistuning_sweep_request.h"
 #include "run_binary.h"
 #include "sweep_tasks.h"
 
@@ -117,9 +118,9 @@ TEST_CASE("merge names the tasks without output and reduces the others' records 
     const SampleRange range = task_samples(40, 4, t);
     Json records = Json::array();
     for (int i = range.end - 1; i >= range.first; --i) records.push_back(sample_json(samples[i]));
-    outputs[t] = Json{{"task", t},       {"first", range.first},
-                      {"end", range.end}, {"plan_id", plan.at("plan_id")},
-                      {"tuned", tuned},   {"warnings", Json::array()},
+    outputs[t] = Json{{"task", t},         {"first", range.first},
+                      {"end", range.end},  {"plan_id", plan.at("plan_id")},
+                      {"tuned", tuned},    {"warnings", Json::array()},
                       {"samples", records}};
   }
   try {
@@ -136,8 +137,8 @@ TEST_CASE("merge names the tasks without output and reduces the others' records 
   for (int i = range.first; i < range.end; ++i)
     (*outputs[1])["samples"].push_back(sample_json(samples[i]));
   const MistuningSweepRequest request = read_mistuning_sweep_request(example(), Limits{});
-  const Json in_one_process = sweep_statistics_json(
-      request.sweep, tuned, sweep_statistics(samples, 4), Json::array());
+  const Json in_one_process =
+      sweep_statistics_json(request.sweep, tuned, sweep_statistics(samples, 4), Json::array());
   CHECK(merge_sweep_tasks(plan, outputs, Limits{}).dump() == in_one_process.dump());
   (*outputs[2])["plan_id"] = "another";
   CHECK_THROWS_AS(merge_sweep_tasks(plan, outputs, Limits{}), std::invalid_argument);

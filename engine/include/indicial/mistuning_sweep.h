@@ -49,8 +49,8 @@ std::vector<BladeProperties> mistuned_blades(const BladeProperties& nominal, int
 inline constexpr double kMaxMistuningDeviation = 0.25;
 struct MistuningDistribution {
   std::uint64_t seed = 0;
-  int samples = 0;                       // N >= 1
-  double frequency_deviation = 0.0;      // sigma of d for the frequency, >= 0
+  int samples = 0;                   // N >= 1
+  double frequency_deviation = 0.0;  // sigma of d for the frequency, >= 0
   double bending_stiffness_deviation = 0.0;
   double torsion_stiffness_deviation = 0.0;
   double mass_deviation = 0.0;
@@ -76,7 +76,7 @@ struct MistuningSweep {
   FlowConditions flow;
   bool coupling = true;  // C_La and C_Mh on
   InterbladeCoupling interblade;
-  MistuningDistribution distribution;     // used when `patterns` is empty
+  MistuningDistribution distribution;      // used when `patterns` is empty
   std::vector<MistuningPattern> patterns;  // explicit patterns, sample i = patterns[i]
   std::optional<SweepForcing> forced;      // the forced response of every sample, when given
 
