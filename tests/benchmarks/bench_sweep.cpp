@@ -1,9 +1,11 @@
 // Cost of a mistuning sweep's stability analyses: a B = 24 rotor of the reference blade (fit 2
 // poles per coefficient), frequencies mistuned with sigma = 2 %, each sample the least-damped
-// mode of the dense eigen-solve of the whole mistuned rotor. 100 seeded samples (a 1000-sample
-// sweep is ten times as long: the samples cost the same), median CPU time of 3 sweeps, per
-// sample, and the statistics (not a test).
+// mode of the dense eigen-solve of the whole mistuned rotor. 100 seeded samples, each timed
+// alone (thread CPU time): prints the median and the range per sample, the sweep's total and the
+// statistics (not a test). A 1000-sample sweep costs ten times as much: every sample is alike.
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "cpu_time.h"
 #include "indicial/cascade_fit.h"
@@ -24,15 +26,25 @@ int main() {
   sweep.distribution.seed = 2026;
   sweep.distribution.samples = samples;
   sweep.distribution.frequency_deviation = 0.02;
-  SweepOutcome outcome;
-  const double seconds = median_cpu_seconds(3, [&] { outcome = run_sweep(sweep, model); });
-  const SweepStatistics& s = outcome.statistics;
-  std::printf("B = %d, %d samples: %.2f s CPU (median of 3), %.2f ms per sample\n", blades, samples,
-              seconds, 1e3 * seconds / samples);
+  const TunedReference tuned = tuned_reference(sweep, model);
+  std::vector<SweepSample> records;
+  std::vector<double> milliseconds;
+  for (int i = 0; i < samples; ++i) {
+    const double start = thread_cpu_milliseconds();
+    records.push_back(run_sample(sweep, model, tuned, i));
+    milliseconds.push_back(thread_cpu_milliseconds() - start);
+  }
+  double total = 0.0;
+  for (double ms : milliseconds) total += ms;
+  std::sort(milliseconds.begin(), milliseconds.end());
+  const SweepStatistics s = sweep_statistics(records, blades);
+  std::printf("B = %d, %d samples: %.1f ms CPU per sample (median; %.1f..%.1f), %.1f s in all\n",
+              blades, samples, milliseconds[samples / 2], milliseconds.front(), milliseconds.back(),
+              1e-3 * total);
   std::printf(
-      "tuned least damping ratio %.6g; mistuned mean %.6g, std %.3g, min %.6g (sample "
-      "%d), max %.6g; flutter %d of %d [%.4f, %.4f]\n",
-      outcome.tuned.stability.least_damped.mode.damping_ratio, s.least_damping_ratio.mean,
+      "tuned least damping ratio %.6g; mistuned mean %.6g, std %.3g, min %.6g (sample %d), "
+      "max %.6g; flutter %d of %d [%.4f, %.4f]\n",
+      tuned.stability.least_damped.mode.damping_ratio, s.least_damping_ratio.mean,
       s.least_damping_ratio.standard_deviation, s.least_damping_ratio.min, s.worst_index,
       s.least_damping_ratio.max, s.flutter.count, s.samples, s.flutter.lower, s.flutter.upper);
 }
