@@ -102,16 +102,18 @@ TEST_CASE("a frequency deviation scales both in-vacuum frequencies by 1 + d", "[
   pattern.frequency = {0.1, -0.05, 0.0};
   pattern.mass = {0.0, 0.0, 0.2};
   const std::vector<BladeProperties> blades = mistuned_blades(reference_blade(), 3, pattern);
+  // The reference blade's two frequencies nearly coincide: the roots of the frequency equation
+  // carry round-off of ~1e-11 relative from its small discriminant.
   const InVacuumFrequencies nominal = in_vacuum_frequencies(reference_blade());
   for (int n = 0; n < 2; ++n) {
     const InVacuumFrequencies f = in_vacuum_frequencies(blades[n]);
-    CHECK(f.first_hz == Approx(nominal.first_hz * (1.0 + pattern.frequency[n])).epsilon(1e-12));
-    CHECK(f.second_hz == Approx(nominal.second_hz * (1.0 + pattern.frequency[n])).epsilon(1e-12));
+    CHECK(f.first_hz == Approx(nominal.first_hz * (1.0 + pattern.frequency[n])).epsilon(1e-9));
+    CHECK(f.second_hz == Approx(nominal.second_hz * (1.0 + pattern.frequency[n])).epsilon(1e-9));
   }
   // A mass deviation scales m and I_G together: both frequencies by 1 / sqrt(1 + d).
   const InVacuumFrequencies heavy = in_vacuum_frequencies(blades[2]);
-  CHECK(heavy.first_hz == Approx(nominal.first_hz / std::sqrt(1.2)).epsilon(1e-12));
-  CHECK(heavy.second_hz == Approx(nominal.second_hz / std::sqrt(1.2)).epsilon(1e-12));
+  CHECK(heavy.first_hz == Approx(nominal.first_hz / std::sqrt(1.2)).epsilon(1e-9));
+  CHECK(heavy.second_hz == Approx(nominal.second_hz / std::sqrt(1.2)).epsilon(1e-9));
 }
 
 TEST_CASE("a sample's least damping is the least of every mode of the whole rotor", "[mistuning]") {
