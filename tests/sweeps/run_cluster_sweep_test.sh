@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 indicial="${INDICIAL:-build/service/indicial}"
-example=clients/examples/mistuning_sweep.json
+example=clients/examples/sweeps/mistuning_sweep.json
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 fail() { echo "cluster sweep test: FAIL: $*" >&2; exit 1; }

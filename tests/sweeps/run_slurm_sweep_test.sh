@@ -10,7 +10,7 @@ if ! command -v slurmctld >/dev/null || ! command -v munged >/dev/null; then
   exit 0
 fi
 indicial="$(realpath "${INDICIAL:-build/service/indicial}")"
-example=clients/examples/mistuning_sweep.json
+example=clients/examples/sweeps/mistuning_sweep.json
 work="$(mktemp -d)"
 mkdir -p "$work/spool" "$work/state" "$work/log" /run/munge
 host="$(hostname)"
