@@ -18,7 +18,8 @@ using Json = nlohmann::json;
 namespace {
 
 Json example() {
-  std::ifstream file(std::string(INDICIAL_SOURCE_DIR) + "/clients/examples/sweeps/mistuning_sweep.json");
+  std::ifstream file(std::string(INDICIAL_SOURCE_DIR) +
+                     "/clients/examples/sweeps/mistuning_sweep.json");
   return Json::parse(file);
 }
 
