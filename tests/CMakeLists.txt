@@ -1,18 +1,33 @@
 include(Catch)
-
-file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/service/*.cpp)
-add_executable(indicial_tests test_main.cpp ${TEST_SOURCES})
 find_package(EXPAT REQUIRED)  # the XML parser of the picture tests (service/svg_document.h)
-target_link_libraries(indicial_tests PRIVATE indicial_cli PkgConfig::HTTPLIB Catch2::Catch2
-                      EXPAT::EXPAT)
-# The engine's internal headers (kernel, wakes, quadrature), for the tests of those parts.
-target_include_directories(indicial_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
-target_compile_definitions(indicial_tests PRIVATE
-                           INDICIAL_BINARY="$<TARGET_FILE:indicial>"
-                           INDICIAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(indicial_tests indicial)
+# test_main.cpp defines CATCH_CONFIG_MAIN before it includes Catch2, which then compiles its
+# runner there: that needs the header itself, not the precompiled one.
+set_source_files_properties(test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+
+# indicial_test_program(name source...): a Catch2 program of test sources, with the engine's
+# internal headers (kernel, wakes, quadrature) for the tests of those parts and the path of the
+# indicial binary for the tests that run it.
+function(indicial_test_program name)
+  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE indicial_cli PkgConfig::HTTPLIB Catch2::Catch2
+                        EXPAT::EXPAT)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+  target_compile_definitions(${name} PRIVATE INDICIAL_BINARY="$<TARGET_FILE:indicial>"
+                             INDICIAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  indicial_precompile(${name} <catch2/catch.hpp> <Eigen/Dense> <nlohmann/json.hpp>)
+  add_dependencies(${name} indicial)
+endfunction()
+
+file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
+file(GLOB SERVICE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/service/*.cpp)
+indicial_test_program(indicial_tests ${ENGINE_TEST_SOURCES} ${SERVICE_TEST_SOURCES})
 catch_discover_tests(indicial_tests)
+
+# The service's tests alone, for tools/sanitize.sh: the code with threads (store, HTTP, jobs,
+# the application) under ThreadSanitizer without compiling the engine's tests. Not built by
+# default: indicial_tests has the same sources.
+indicial_test_program(indicial_service_tests ${SERVICE_TEST_SOURCES})
+set_target_properties(indicial_service_tests PROPERTIES EXCLUDE_FROM_ALL ON)
 
 # Each benchmarks/bench_NAME.cpp is a program that prints its figures (not a test).
 if(INDICIAL_BUILD_BENCHMARKS)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sanitizer builds: the whole project and every test under AddressSanitizer + UBSan (build-asan,
 # clang, shared with tools/fuzz.sh), then the concurrent parts (store, HTTP server, job runner,
-# metrics) under ThreadSanitizer (build-tsan, GCC). Any sanitizer report fails the script.
+# metrics) under ThreadSanitizer (build-tsan, GCC: the service's tests alone, which carry every
+# threaded tag). Any sanitizer report fails the script.
 # Usage: tools/sanitize.sh [asan|tsan|all]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -43,11 +44,11 @@ run_tsan() {
   cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
     -DCMAKE_CXX_FLAGS="-Wno-maybe-uninitialized" -DINDICIAL_WERROR=ON -DINDICIAL_SANITIZE=thread \
     -DINDICIAL_BUILD_BENCHMARKS=OFF >/dev/null
-  cmake --build build-tsan -j"$jobs" --target indicial_tests
+  cmake --build build-tsan -j"$jobs" --target indicial_service_tests
   report_phase "tsan build" "$cpu" "$wall"
   cpu=$(cpu_ticks) wall=$(date +%s)
   local present
-  present="$(build-tsan/tests/indicial_tests --list-tags || true)"  # exits with the tag count
+  present="$(build-tsan/tests/indicial_service_tests --list-tags || true)"  # exits with the tag count
   for tag in "${tsan_tags[@]}"; do
     grep -qF "[$tag]" <<<"$present" && tags+=("[$tag]")
   done
@@ -63,7 +64,7 @@ run_tsan() {
   printf '%s\n' race:Catch::RunContext::assertionPassed race:Catch::RunContext::resetAssertionInfo \
     race:Catch::RunContext::handleExpr >build-tsan/catch2.supp
   TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions="$PWD/build-tsan/catch2.supp" \
-    build-tsan/tests/indicial_tests "$expression"
+    build-tsan/tests/indicial_service_tests "$expression"
   report_phase "tsan tests" "$cpu" "$wall"
 }
 
