@@ -143,7 +143,7 @@ double structural_share(const AeroelasticSystem& system, const Eigen::VectorXcd&
 
 AeroelasticMode mode_of(Complex engine_eigenvalue, double share, const FlowConditions& flow) {
   AeroelasticMode mode;
-  mode.eigenvalue = engine_eigenvalue * (flow.velocity / flow.chord);
+  mode.eigenvalue = engine_eigenvalue * EngineUnits(flow).rate;
   mode.frequency_hz = mode.eigenvalue.imag() / (2.0 * kPi);
   mode.damping_ratio = -mode.eigenvalue.real() / std::abs(mode.eigenvalue);
   if (mode.eigenvalue.real() < 0.0) mode.decay_time = -1.0 / mode.eigenvalue.real();

@@ -29,7 +29,7 @@ FlutterDeterminantCheck flutter_determinant_check(const BladeProperties& blade,
                                                   const RotorAeroModel& model, int ibpa_index,
                                                   Complex eigenvalue, bool coupling,
                                                   const FlutterCheckInput& check) {
-  const double time_scale = flow.velocity / flow.chord;  // U / c [1/s]
+  const double time_scale = EngineUnits(flow).rate;
   const StructuralMatrices structure = engine_matrices(blade, flow);
   const Complex p0 = eigenvalue / time_scale;
   const double k0 = p0.imag();

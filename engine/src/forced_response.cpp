@@ -32,16 +32,15 @@ class HarmonicSystem {
                  const RotorAeroModel& model, const EngineOrderForcing& forcing, bool coupling,
                  const InterbladeCoupling& interblade)
       : structure_(blades, flow, model.blades(), interblade),
-        flow_(flow),
+        units_(flow),
         blades_(model.blades()),
         forced_wave_(((-forcing.engine_order) % blades_ + blades_) % blades_),
         system_(detail::assemble(structure_, realise(model, coupling, blades_),
                                  waves_of(structure_.mistuned(), blades_, forced_wave_))) {
-    const double q = flow.density * flow.velocity * flow.velocity * flow.chord;
     const int w = structure_.mistuned() ? forced_wave_ : 0;
     force_ = VectorXcd::Zero(2 * system_.waves());
-    force_[2 * w] = forcing.lift_amplitude / q;
-    force_[2 * w + 1] = forcing.moment_amplitude / (q * flow.chord);
+    force_[2 * w] = forcing.lift_amplitude / units_.lift;
+    force_[2 * w + 1] = forcing.moment_amplitude / units_.moment;
   }
 
   bool mistuned() const { return structure_.mistuned(); }
@@ -49,7 +48,7 @@ class HarmonicSystem {
 
   // x_n = sum_w X_w exp(j n beta_w), h = c X_h.
   std::vector<BladeHarmonic> solve(double frequency_hz) const {
-    const double k = 2.0 * kPi * frequency_hz * flow_.chord / flow_.velocity;
+    const double k = units_.reduced_frequency(frequency_hz);
     const VectorXcd x =
         detail::reduced_dynamics(system_, Complex(0.0, k)).partialPivLu().solve(-force_);
     std::vector<BladeHarmonic> harmonics(blades_);
@@ -57,7 +56,7 @@ class HarmonicSystem {
       for (int w = 0; w < system_.waves(); ++w) {
         const Complex phase =
             std::polar(1.0, 2.0 * kPi * ((n * system_.ibpas[w]) % blades_) / blades_);
-        harmonics[n].h += flow_.chord * x[2 * w] * phase;
+        harmonics[n].h += units_.length * x[2 * w] * phase;
         harmonics[n].alpha += x[2 * w + 1] * phase;
       }
       if (!std::isfinite(std::abs(harmonics[n].h)) ||
@@ -71,7 +70,7 @@ class HarmonicSystem {
 
  private:
   detail::RotorStructure structure_;
-  FlowConditions flow_;
+  EngineUnits units_;
   int blades_;
   int forced_wave_;
   AeroelasticSystem system_;

@@ -109,14 +109,13 @@ CouplingMatrices blade_space_coupling(const InterbladeCoupling& coupling, int bl
 CouplingMatrices engine_coupling(const InterbladeCoupling& coupling, int blades,
                                  const FlowConditions& flow) {
   CouplingMatrices matrices = blade_space_coupling(coupling, blades);
+  const EngineUnits units(flow);
   // h = c H and d/dt = (U / c) d/ds: a damper is a stiffness times U / c.
-  const double per_time = flow.velocity / flow.chord;
   for (int r = 0; r < 2 * blades; ++r) {
     for (int c = 0; c < 2 * blades; ++c) {
-      const int row = r / blades, column = c / blades;
-      matrices.stiffness(r, c) = engine_stiffness(matrices.stiffness(r, c), row, column, flow);
-      matrices.damping(r, c) =
-          engine_stiffness(matrices.damping(r, c), row, column, flow) * per_time;
+      const double scale = units.stiffness(r / blades, c / blades);
+      matrices.stiffness(r, c) /= scale;
+      matrices.damping(r, c) *= units.rate / scale;
     }
   }
   return matrices;

@@ -149,7 +149,7 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
       forcing_(forcing, flow, blades_),
       state_lags_(direct() ? 0 : lags_.size()),
       substeps_(choose_substeps(forcing)),
-      ds_(options.end_time / options.steps * flow.velocity / flow.chord / substeps_) {
+      ds_(options.end_time / options.steps * EngineUnits(flow).rate / substeps_) {
   for (int f = 0; f < 2; ++f) {
     position_[f].resize(nl_);
     for (int d = 0; d < 2; ++d) {
@@ -379,20 +379,19 @@ void RotorMarcher::internal_step(bool record_first_stage) {
 }
 
 void RotorMarcher::record(double s, const VectorXcd& z, const VectorXcd& dz) {
-  const double c = flow_.chord, u = flow_.velocity;
-  const double q = flow_.density * u * u * c;
+  const EngineUnits units(flow_);
   MarchHistories& out = result_.histories;
   const int row = sample_++;
-  out.t[row] = s * c / u;
+  out.t[row] = s / units.rate;
   transform_.inverse(z.data(), out.h.row(row).data());
-  out.h.row(row) *= c;
+  out.h.row(row) *= units.length;
   transform_.inverse(z.data() + nl_, out.alpha.row(row).data());
   for (int f = 0; f < 2; ++f) {
     wave_force_.head(nl_) =
         force(f) + added_mass_[f][0] * segment(dz, 2) + added_mass_[f][1] * segment(dz, 3);
     BladeSeries& series = f == 0 ? out.lift : out.moment;
     transform_.inverse(wave_force_.data(), series.row(row).data());
-    series.row(row) *= f == 0 ? q : q * c;
+    series.row(row) *= f == 0 ? units.lift : units.moment;
   }
 }
 

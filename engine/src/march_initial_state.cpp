@@ -27,12 +27,12 @@ std::vector<double> blade_values(const std::vector<double>& values, int blades, 
 Eigen::VectorXcd initial_state(const InitialConditions& initial, const FlowConditions& flow,
                                BladeTransform& transform, const LagLayout* lags) {
   const int blades = transform.blades(), nl = transform.ibpa_count();
-  const double c = flow.chord, u = flow.velocity;
-  const auto h = blade_values(initial.h, blades, 1.0 / c, "h", "h");
+  const EngineUnits units(flow);
+  const auto h = blade_values(initial.h, blades, 1.0 / units.length, "h", "h");
   const auto alpha = blade_values(initial.alpha, blades, 1.0, "alpha", "alpha_deg");
-  const auto h_dot = blade_values(initial.h_dot, blades, 1.0 / u, "h_dot", "h_dot");
+  const auto h_dot = blade_values(initial.h_dot, blades, 1.0 / units.velocity, "h_dot", "h_dot");
   const auto alpha_dot =
-      blade_values(initial.alpha_dot, blades, c / u, "alpha_dot", "alpha_dot_deg");
+      blade_values(initial.alpha_dot, blades, 1.0 / units.rate, "alpha_dot", "alpha_dot_deg");
   Eigen::VectorXcd z = Eigen::VectorXcd::Zero(4 * nl + (lags ? lags->size() : 0));
   transform.forward(h.data(), z.data());
   transform.forward(alpha.data(), z.data() + nl);

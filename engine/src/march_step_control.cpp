@@ -73,19 +73,19 @@ int substeps_per_step(double fastest_rate, double ds) {
 
 int budgeted_substeps(double fastest_rate, const FlowConditions& flow, const MarchOptions& options,
                       const std::optional<EngineOrderForcing>& forcing) {
-  const double u = flow.velocity;
-  if (!std::isfinite(flow.density * u * u * flow.chord * flow.chord)) {
+  const EngineUnits units(flow);
+  if (!std::isfinite(units.moment)) {
     throw InputError("flow/velocity", "the dynamic pressure rho U^2 is not a finite number at " +
-                                          std::to_string(u) + " m/s: lower flow/velocity");
+                                          std::to_string(flow.velocity) +
+                                          " m/s: lower flow/velocity");
   }
-  const double to_engine = u / flow.chord;
-  const double ds = options.end_time / options.steps * to_engine;
+  const double ds = options.end_time / options.steps * units.rate;
   if (!std::isfinite(ds)) {
     throw InputError("time/end", "the step time.end / time.steps in engine time (t U / c) is " +
                                      std::to_string(ds) + ": shorten time/end");
   }
   double rate = fastest_rate;
-  if (forcing) rate = std::max(rate, 2.0 * kPi * forcing->frequency_hz / to_engine);
+  if (forcing) rate = std::max(rate, units.reduced_frequency(forcing->frequency_hz));
   const int substeps = substeps_per_step(rate, ds);
   const double internal = static_cast<double>(options.steps) * substeps;
   if (internal > static_cast<double>(options.max_internal_steps)) {
@@ -96,7 +96,7 @@ int budgeted_substeps(double fastest_rate, const FlowConditions& flow, const Mar
     }
     throw InputError("time/end",
                      "resolving the fastest mode of the rotor or its forcing (" +
-                         std::to_string(rate * to_engine / (2.0 * kPi)) + " Hz) over time/end " +
+                         std::to_string(rate * units.rate / (2.0 * kPi)) + " Hz) over time/end " +
                          "needs " + std::to_string(static_cast<long long>(internal)) +
                          " internal steps, over the limit of " + limit + ": shorten time/end");
   }

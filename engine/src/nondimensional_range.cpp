@@ -24,7 +24,7 @@ void require_within(double value, double lo, double hi, const char* field, const
 
 void validate_scales(const FlowConditions& flow) {
   validate(flow);
-  require_within(flow.velocity / flow.chord, Range::kMinTimeScale, Range::kMaxTimeScale,
+  require_within(EngineUnits(flow).rate, Range::kMinTimeScale, Range::kMaxTimeScale,
                  "flow/velocity", "the time scale U / c [1/s]");
   require_within(flow.density * flow.velocity * flow.velocity, Range::kMinDynamicPressure,
                  Range::kMaxDynamicPressure, "flow/density", "the dynamic pressure rho U^2 [Pa]");
@@ -33,7 +33,7 @@ void validate_scales(const FlowConditions& flow) {
 void validate_nondimensional(const BladeProperties& blade, const FlowConditions& flow) {
   validate(blade);
   validate_scales(flow);
-  const double c = flow.chord, time_scale = flow.velocity / c;
+  const double c = flow.chord, time_scale = EngineUnits(flow).rate;
   const double mass_ratio = blade.mass / flow.density / c / c;
   require_within(mass_ratio, Range::kMinMassRatio, Range::kMaxMassRatio, "structure/mass",
                  "the mass ratio m / (rho c^2)");

@@ -113,7 +113,7 @@ void check_finite(const PrescribedMotionForces& forces, const FlowConditions& fl
       for (double value : *series) {
         if (std::isfinite(value)) continue;
         const double u = flow.velocity;
-        if (!std::isfinite(flow.density * u * u * flow.chord * flow.chord)) {
+        if (!std::isfinite(EngineUnits(flow).moment)) {
           throw InputError("flow/velocity",
                            "the dynamic pressure rho U^2 is not a finite number "
                            "at " +
@@ -136,12 +136,12 @@ PrescribedMotionForces prescribed_motion_forces(const RotorAeroModel& model,
   const int blades = model.blades();
   validate(motion, blades);
   const int samples = static_cast<int>(motion.h[0].size());
-  const double c = flow.chord, u = flow.velocity;
-  const double ds = motion.time_step * u / c;
+  const EngineUnits units(flow);
+  const double ds = motion.time_step * units.rate;
   detail::BladeTransform transform(blades);
   const int nl = transform.ibpa_count();
   const AeroStateSpace aero = realise(model, coupling, nl);
-  const WaveSeries h = wave_series(motion.h, 1.0 / c, ds, transform);
+  const WaveSeries h = wave_series(motion.h, 1.0 / units.length, ds, transform);
   const WaveSeries alpha = wave_series(motion.alpha, 1.0, ds, transform);
 
   // Lag inputs u and their slopes u': (h', h'') for bending channels, (alpha, alpha') for
@@ -166,7 +166,6 @@ PrescribedMotionForces prescribed_motion_forces(const RotorAeroModel& model,
   result.blades.resize(blades);
   std::vector<Complex> lift(nl), moment(nl);
   std::vector<double> blade_force(blades);
-  const double q = flow.density * u * u * c;
   for (int i = 0; i < samples; ++i) {
     result.t.push_back(i * motion.time_step);
     const std::size_t at = static_cast<std::size_t>(i) * nl;
@@ -184,9 +183,10 @@ PrescribedMotionForces prescribed_motion_forces(const RotorAeroModel& model,
       (channel.force == 0 ? lift : moment)[channel.ibpa] += channel.gain * lag[k];
     }
     transform.inverse(lift.data(), blade_force.data());
-    for (int n = 0; n < blades; ++n) result.blades[n].lift.push_back(blade_force[n] * q);
+    for (int n = 0; n < blades; ++n) result.blades[n].lift.push_back(blade_force[n] * units.lift);
     transform.inverse(moment.data(), blade_force.data());
-    for (int n = 0; n < blades; ++n) result.blades[n].moment.push_back(blade_force[n] * q * c);
+    for (int n = 0; n < blades; ++n)
+      result.blades[n].moment.push_back(blade_force[n] * units.moment);
     if (i + 1 == samples) break;
     for (std::size_t k = 0; k < lag.size(); ++k) {
       const LagChannel& channel = aero.channels[k];

@@ -62,10 +62,10 @@ std::vector<int> all_ibpas(int blades) {
 VectorXcd initial_state(const AeroelasticSystem& system, const AeroStateSpace& aero,
                         const InitialConditions& initial, const FlowConditions& flow) {
   const int blades = aero.blades;
-  const double c = flow.chord, u = flow.velocity;
+  const EngineUnits units(flow);
   const std::vector<const std::vector<double>*> fields = {&initial.h, &initial.alpha,
                                                           &initial.h_dot, &initial.alpha_dot};
-  const double scales[] = {1.0 / c, 1.0, 1.0 / u, c / u};
+  const double scales[] = {1.0 / units.length, 1.0, 1.0 / units.velocity, 1.0 / units.rate};
   VectorXcd z = VectorXcd::Zero(system.size);
   for (std::size_t w = 0; w < system.ibpas.size(); ++w) {
     const int l = system.ibpas[w], o = system.offset[w];

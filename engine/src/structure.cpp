@@ -47,21 +47,39 @@ InVacuumFrequencies in_vacuum_frequencies(const BladeProperties& blade) {
   return {std::sqrt(c / q) * to_hz, std::sqrt(q / a) * to_hz};
 }
 
-StructuralMatrices engine_matrices(const BladeProperties& blade, const FlowConditions& flow) {
-  const double rho = flow.density, c = flow.chord;
-  const double static_moment = blade.mass * blade.cg_offset / (rho * c * c * c);
-  StructuralMatrices matrices;
-  matrices.mass << blade.mass / (rho * c * c), static_moment, static_moment,
-      inertia_about_elastic_axis(blade) / (rho * c * c * c * c);
-  matrices.stiffness << engine_stiffness(blade.bending_stiffness, 0, 0, flow), 0.0, 0.0,
-      engine_stiffness(blade.torsion_stiffness, 1, 1, flow);
-  return matrices;
+EngineUnits::EngineUnits(const FlowConditions& flow)
+    : length(flow.chord),
+      velocity(flow.velocity),
+      rate(flow.velocity / flow.chord),
+      lift(flow.density * flow.velocity * flow.velocity * flow.chord),
+      moment(lift * flow.chord),
+      density_(flow.density) {}
+
+double EngineUnits::stiffness(int row, int column) const {
+  double scale = density_ * velocity * velocity;
+  for (int power = 0; power < row + column; ++power) scale *= length;
+  return scale;
 }
 
-double engine_stiffness(double stiffness, int row, int column, const FlowConditions& flow) {
-  double scale = flow.density * flow.velocity * flow.velocity;
-  for (int power = 0; power < row + column; ++power) scale *= flow.chord;
-  return stiffness / scale;
+double EngineUnits::mass(int row, int column) const {
+  double scale = density_ * length * length;
+  for (int power = 0; power < row + column; ++power) scale *= length;
+  return scale;
+}
+
+double EngineUnits::reduced_frequency(double frequency_hz) const {
+  return 2.0 * kPi * frequency_hz / rate;
+}
+
+StructuralMatrices engine_matrices(const BladeProperties& blade, const FlowConditions& flow) {
+  const EngineUnits units(flow);
+  const double static_moment = blade.mass * blade.cg_offset / units.mass(0, 1);
+  StructuralMatrices matrices;
+  matrices.mass << blade.mass / units.mass(0, 0), static_moment, static_moment,
+      inertia_about_elastic_axis(blade) / units.mass(1, 1);
+  matrices.stiffness << blade.bending_stiffness / units.stiffness(0, 0), 0.0, 0.0,
+      blade.torsion_stiffness / units.stiffness(1, 1);
+  return matrices;
 }
 
 }  // namespace indicial

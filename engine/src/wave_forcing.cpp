@@ -15,12 +15,11 @@ WaveForcing::WaveForcing(const std::optional<EngineOrderForcing>& forcing,
   const int mirror = (b - wave) % b;
   sign_ = wave == mirror ? 0 : (wave < nl_ ? 1 : -1);
   ibpa_ = wave < nl_ ? wave : mirror;
-  const double c = flow.chord, u = flow.velocity;
-  frequency_ = 2.0 * kPi * forcing->frequency_hz * c / u;
-  const double q = flow.density * u * u * c;
+  const EngineUnits units(flow);
+  frequency_ = units.reduced_frequency(forcing->frequency_hz);
   const double share = sign_ == 0 ? 1.0 : 0.5;
-  amplitude_[0] = share * forcing->lift_amplitude / q;
-  amplitude_[1] = share * forcing->moment_amplitude / (q * c);
+  amplitude_[0] = share * forcing->lift_amplitude / units.lift;
+  amplitude_[1] = share * forcing->moment_amplitude / units.moment;
 }
 
 void WaveForcing::add(double s, Complex* residual) const {

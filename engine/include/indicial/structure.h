@@ -24,6 +24,30 @@ struct FlowConditions {
   double chord = 0.0;     // c [m]
 };
 
+// The engine's units (theory.md (1.1), (1.2)): lengths in chords, time s = t U / c, the lift
+// row divided by rho U^2 c and the moment row by rho U^2 c^2. Each member is the SI value of one
+// engine unit: an engine quantity times it is SI, an SI quantity over it is in engine units.
+// Degrees of freedom are numbered 0 (bending, h) and 1 (torsion, alpha).
+struct EngineUnits {
+  explicit EngineUnits(const FlowConditions& flow);
+
+  double length = 0.0;    // c [m]: h = c H
+  double velocity = 0.0;  // U [m/s]: h_dot = U H'
+  double rate = 0.0;      // U / c [1/s]: d/dt = (U / c) d/ds, omega = (U / c) k
+  double lift = 0.0;      // rho U^2 c [N/m]
+  double moment = 0.0;    // rho U^2 c^2 [N]
+
+  // rho U^2 c^(row + column): a stiffness between the DOFs `row` and `column` [SI].
+  double stiffness(int row, int column) const;
+  // rho c^(2 + row + column): a mass (or inertia) between the DOFs `row` and `column` [SI].
+  double mass(int row, int column) const;
+  // k = omega c / U of a frequency [Hz].
+  double reduced_frequency(double frequency_hz) const;
+
+ private:
+  double density_ = 0.0;
+};
+
 // Throw std::invalid_argument naming the field that is not positive (or not finite).
 void validate(const BladeProperties& blade);
 void validate(const FlowConditions& flow);
@@ -46,9 +70,5 @@ struct StructuralMatrices {
   Eigen::Matrix2d stiffness;
 };
 StructuralMatrices engine_matrices(const BladeProperties& blade, const FlowConditions& flow);
-
-// A stiffness [SI] between the DOFs `row` and `column` (0 bending, 1 torsion) in engine units:
-// stiffness / (rho U^2 c^(row + column)), the scaling of engine_matrices.
-double engine_stiffness(double stiffness, int row, int column, const FlowConditions& flow);
 
 }  // namespace indicial
