@@ -8,8 +8,7 @@ double degrees(double radians) { return radians * 180.0 / kPi; }
 double radians(double degrees) { return degrees * kPi / 180.0; }
 
 CascadeInput read_cascade(const ObjectReader& request) {
-  const ObjectReader cascade =
-      request.object("cascade", {"stagger_deg", "pitch_chord_ratio", "elastic_axis", "mach"});
+  const ObjectReader cascade = request.object("cascade");
   const double stagger_deg = cascade.number("stagger_deg");
   require(std::abs(stagger_deg) < 90.0, cascade.pointer_to("stagger_deg"),
           "must lie strictly between -90 and 90 degrees");

@@ -9,7 +9,7 @@ namespace indicial::service {
 
 std::optional<int> read_solver_terms(const ObjectReader& request) {
   if (!request.has("options")) return std::nullopt;
-  const ObjectReader options = request.object("options", {"terms"});
+  const ObjectReader options = request.object("options");
   if (!options.has("terms")) return std::nullopt;
   return options.integer("terms", 4, 128);
 }
@@ -24,7 +24,7 @@ std::vector<double> read_reduced_frequencies(const ObjectReader& request, const 
     frequencies = request.numbers(key);
     require(!frequencies.empty(), pointer, "must not be empty");
   } else {
-    const ObjectReader range = request.object(key, {"min", "max", "count"});
+    const ObjectReader range = request.object(key);
     const double low = range.number("min");
     const double high = range.number("max");
     const int count = range.integer("count", 1, limits.max_frequencies);
@@ -42,8 +42,7 @@ std::vector<double> read_reduced_frequencies(const ObjectReader& request, const 
 }
 
 CoefficientsRequest read_coefficients_request(const nlohmann::json& body, const Limits& limits) {
-  const ObjectReader request(body, "",
-                             {"cascade", "blades", "ibpa_deg", "reduced_frequencies", "options"});
+  const ObjectReader request(body, "");
   CoefficientsRequest parsed;
   parsed.cascade = read_cascade(request);
   parsed.rotor = read_rotor(request, limits, true);

@@ -87,7 +87,7 @@ CascadeFitOptions read_fit_settings(const ObjectReader& request, bool& auto_pole
   auto_poles = false;
   settings.rational.poles = 2;
   if (request.has("fit")) {
-    const ObjectReader fit = request.object("fit", {"poles", "tolerance", "k_max", "samples"});
+    const ObjectReader fit = request.object("fit");
     require_all({[&] {
                    if (fit.has("poles") && fit.at("poles").is_string()) {
                      require(fit.string("poles") == "auto", fit.pointer_to("poles"),
@@ -114,7 +114,7 @@ CascadeFitOptions read_fit_settings(const ObjectReader& request, bool& auto_pole
 }
 
 FitRequest read_fit_request(const nlohmann::json& body, const Limits& limits) {
-  const ObjectReader request(body, "", {"cascade", "blades", "ibpa_deg", "fit", "options"});
+  const ObjectReader request(body, "");
   FitRequest parsed;
   parsed.cascade = read_cascade(request);
   require_incompressible(parsed.cascade);

@@ -94,13 +94,11 @@ nlohmann::json divergence_json(const FlutterAnalysis& analysis) {
 }  // namespace
 
 FlutterRequest read_flutter_request(const nlohmann::json& body, const Limits& limits) {
-  const ObjectReader request(body, "",
-                             {"cascade", "blades", "fit", "fit_id", "flow", "structure",
-                              "mistuning", "aero", "options", "velocity"});
+  const ObjectReader request(body, "");
   const int blades = request.integer("blades", 1, limits.max_blades);
   FlutterRequest parsed;
   require_all({[&] {
-                 const ObjectReader flow = request.object("flow", {"density", "chord"});
+                 const ObjectReader flow = request.object("flow");
                  parsed.density = positive_number(flow, "density");
                  parsed.chord = positive_number(flow, "chord");
                },

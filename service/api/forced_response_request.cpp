@@ -91,9 +91,7 @@ nlohmann::json sweep_warnings(const ForcedResponseRequest& request, const RotorR
 
 ForcedResponseRequest read_forced_response_request(const nlohmann::json& body,
                                                    const Limits& limits) {
-  const ObjectReader request(body, "",
-                             {"cascade", "blades", "fit", "fit_id", "flow", "structure",
-                              "mistuning", "coupling", "aero", "options", "forcing", "frequency"});
+  const ObjectReader request(body, "");
   const int blades = request.integer("blades", 1, limits.max_blades);
   ForcedResponseRequest parsed;
   require_all(

@@ -32,7 +32,7 @@ std::vector<std::vector<double>> read_histories(const ObjectReader& motion, cons
 }
 
 PrescribedMotion read_motion(const ObjectReader& request, int blades, const Limits& limits) {
-  const ObjectReader motion = request.object("motion", {"time_step", "h", "alpha_deg"});
+  const ObjectReader motion = request.object("motion");
   PrescribedMotion prescribed;
   require_all(
       {[&] {
@@ -52,8 +52,7 @@ PrescribedMotion read_motion(const ObjectReader& request, int blades, const Limi
 }  // namespace
 
 ForcesRequest read_forces_request(const nlohmann::json& body, const Limits& limits) {
-  const ObjectReader request(
-      body, "", {"cascade", "blades", "fit", "fit_id", "flow", "motion", "aero", "options"});
+  const ObjectReader request(body, "");
   const int blades = request.integer("blades", 1, limits.max_blades);
   ForcesRequest parsed;
   require_all({[&] { parsed.flow = read_flow(request); },

@@ -10,13 +10,6 @@
 namespace indicial::service {
 namespace {
 
-// The top level of a job request.
-ObjectReader job_reader(const nlohmann::json& body) {
-  return ObjectReader(body, "",
-                      {"cascade", "blades", "fit", "fit_id", "flow", "structure", "mistuning",
-                       "coupling", "initial", "time", "aero", "output", "forcing", "options"});
-}
-
 // initial[key]: exactly B numbers, scaled (degrees to radians); missing means zeros.
 std::vector<double> read_initial(const ObjectReader& initial, const char* key, int blades,
                                  double scale) {
@@ -35,13 +28,13 @@ struct MarchShape {
 
 MarchShape read_march_shape(const ObjectReader& request, const Limits& limits) {
   MarchShape shape{request.integer("blades", 1, limits.max_blades), {}};
-  const ObjectReader time = request.object("time", {"end", "steps"});
+  const ObjectReader time = request.object("time");
   shape.settings.end_time = time.number("end");
   require(shape.settings.end_time > 0.0, time.pointer_to("end"), "must be > 0");
   shape.settings.steps = time.integer("steps", 1, limits.max_steps);
   shape.settings.max_internal_steps = limits.max_steps;
   if (request.has("aero")) {
-    const ObjectReader aero = request.object("aero", {"coupling", "convolution", "history_steps"});
+    const ObjectReader aero = request.object("aero");
     shape.settings.coupling = aero.boolean_or("coupling", true);
     if (aero.has("convolution")) {
       const std::string convolution = aero.string("convolution");
@@ -56,7 +49,7 @@ MarchShape read_march_shape(const ObjectReader& request, const Limits& limits) {
   }
   if (request.has("output")) {
     shape.settings.output_every =
-        request.object("output", {"every"}).integer_or("every", 1, 1, limits.max_steps);
+        request.object("output").integer_or("every", 1, 1, limits.max_steps);
   }
   return shape;
 }
@@ -70,8 +63,7 @@ std::int64_t output_values(const MarchShape& shape) {
 InitialConditions read_initial_conditions(const ObjectReader& request, int blades) {
   InitialConditions conditions;
   if (!request.has("initial")) return conditions;
-  const ObjectReader initial =
-      request.object("initial", {"h", "alpha_deg", "h_dot", "alpha_dot_deg"});
+  const ObjectReader initial = request.object("initial");
   const double per_degree = kPi / 180.0;
   require_all(
       {[&] { conditions.h = read_initial(initial, "h", blades, 1.0); },
@@ -119,11 +111,7 @@ void check_march_budget(const MarchShape& shape, const std::vector<BladeProperti
 }  // namespace
 
 EngineOrderForcing read_engine_order_forcing(const ObjectReader& request, bool with_frequency) {
-  const ObjectReader forcing =
-      with_frequency
-          ? request.object("forcing",
-                           {"engine_order", "frequency_hz", "lift_amplitude", "moment_amplitude"})
-          : request.object("forcing", {"engine_order", "lift_amplitude", "moment_amplitude"});
+  const ObjectReader forcing = request.object("forcing");
   EngineOrderForcing excitation;
   excitation.engine_order = forcing.integer("engine_order", -100000, 100000);
   if (with_frequency) {
@@ -136,11 +124,11 @@ EngineOrderForcing read_engine_order_forcing(const ObjectReader& request, bool w
 }
 
 void check_job_limits(const nlohmann::json& body, const Limits& limits) {
-  check_march_cost(read_march_shape(job_reader(body), limits), limits);
+  check_march_cost(read_march_shape(ObjectReader(body, ""), limits), limits);
 }
 
 JobRequest read_job_request(const nlohmann::json& body, const Limits& limits, Store* store) {
-  const ObjectReader request = job_reader(body);
+  const ObjectReader request(body, "");
   const MarchShape shape = read_march_shape(request, limits);
   check_march_cost(shape, limits);
   JobRequest job;
@@ -188,7 +176,7 @@ std::optional<nlohmann::json> march_document(const JobRequest& job, const JobPro
 }
 
 void check_job_request(const nlohmann::json& body, const Limits& limits, const Store* store) {
-  const ObjectReader request = job_reader(body);
+  const ObjectReader request(body, "");
   const int blades = request.integer("blades", 1, limits.max_blades);
   std::optional<MarchShape> shape;
   std::optional<FlowConditions> flow;

@@ -1,10 +1,13 @@
 #include "rotor_request.h"
 
+#include <functional>
+
 #include "fit_service.h"
 #include "indicial/input_error.h"
 #include "indicial/nondimensional_range.h"
 #include "input_errors.h"
 #include "store.h"
+#include "violations.h"
 
 namespace indicial::service {
 namespace {
@@ -31,15 +34,13 @@ void read_structure_fields(const ObjectReader& object, BladeProperties& blade, b
 }  // namespace
 
 FlowConditions read_flow(const ObjectReader& request) {
-  const ObjectReader flow = request.object("flow", {"density", "velocity", "chord"});
+  const ObjectReader flow = request.object("flow");
   return {positive(flow, "density"), positive(flow, "velocity"), positive(flow, "chord")};
 }
 
 BladeProperties read_structure(const ObjectReader& request) {
   BladeProperties blade;
-  read_structure_fields(request.object("structure", {"mass", "inertia", "cg_offset",
-                                                     "bending_stiffness", "torsion_stiffness"}),
-                        blade, true);
+  read_structure_fields(request.object("structure"), blade, true);
   return blade;
 }
 
@@ -49,25 +50,26 @@ std::vector<BladeProperties> read_blade_properties(const ObjectReader& request, 
   const nlohmann::json& mistuning = request.at("mistuning");
   const std::string pointer = request.pointer_to("mistuning");
   require(mistuning.is_array(), pointer, "must be an array");
+  // Every entry is read, so that the faults of all of them are listed together.
   std::vector<bool> seen(blades, false);
+  std::vector<std::function<void()>> entries;
   for (std::size_t i = 0; i < mistuning.size(); ++i) {
-    const ObjectReader entry(
-        mistuning[i], pointer + "/" + std::to_string(i),
-        {"blade", "mass", "inertia", "cg_offset", "bending_stiffness", "torsion_stiffness"});
-    const int blade = entry.integer("blade", 0, blades - 1);
-    require(!seen[blade], entry.pointer_to("blade"), "names a blade already mistuned");
-    seen[blade] = true;
-    read_structure_fields(entry, properties[blade], false);
+    entries.push_back([&, i] {
+      const ObjectReader entry(mistuning[i], pointer + "/" + std::to_string(i));
+      const int blade = entry.integer("blade", 0, blades - 1);
+      require(!seen[blade], entry.pointer_to("blade"), "names a blade already mistuned");
+      seen[blade] = true;
+      read_structure_fields(entry, properties[blade], false);
+    });
   }
+  require_all(entries);
   return properties;
 }
 
 InterbladeCoupling read_interblade_coupling(const ObjectReader& request, int blades) {
   InterbladeCoupling coupling;
   if (!request.has("coupling")) return coupling;
-  const ObjectReader object =
-      request.object("coupling", {"bending_stiffness", "torsion_stiffness", "bending_damping",
-                                  "torsion_damping", "stiffness_matrix"});
+  const ObjectReader object = request.object("coupling");
   const auto per_interface = [&](const char* key, std::vector<double>& values) {
     if (!object.has(key)) return;
     values =
@@ -105,19 +107,25 @@ bool couples_waves(const InterbladeCoupling& coupling, int blades) {
 
 bool read_aero_coupling(const ObjectReader& request) {
   if (!request.has("aero")) return true;
-  return request.object("aero", {"coupling"}).boolean_or("coupling", true);
+  return request.object("aero").boolean_or("coupling", true);
 }
 
 void check_nondimensional(const std::vector<BladeProperties>& blades, const FlowConditions& flow) {
+  answering_input_errors([&] { validate_scales(flow); });
+  // The nominal blade, then each blade that differs from it: the faults of all of them.
+  std::vector<std::function<void()>> checks;
   for (std::size_t n = 0; n < blades.size(); ++n) {
-    try {
-      validate_nondimensional(blades[n], flow);
-    } catch (const InputError& error) {
-      const bool blamed_on_flow = error.field().rfind("flow/", 0) == 0;
-      if (n == 0 || blamed_on_flow) throw RequestError("/" + error.field(), error.what());
-      throw RequestError("/mistuning", "blade " + std::to_string(n) + ": " + error.what());
-    }
+    if (n > 0 && blades[n] == blades.front()) continue;
+    checks.push_back([&, n] {
+      try {
+        validate_nondimensional(blades[n], flow);
+      } catch (const InputError& error) {
+        if (n == 0) throw RequestError("/" + error.field(), error.what());
+        throw RequestError("/mistuning", "blade " + std::to_string(n) + ": " + error.what());
+      }
+    });
   }
+  require_all(checks);
 }
 
 bool is_mistuned(const std::vector<BladeProperties>& blades) {

@@ -43,9 +43,7 @@ nlohmann::json rotor_modes_json(const std::vector<RotorMode>& modes, bool& stabl
 }  // namespace
 
 StabilityRequest read_stability_request(const nlohmann::json& body, const Limits& limits) {
-  const ObjectReader request(body, "",
-                             {"cascade", "blades", "fit", "fit_id", "flow", "structure",
-                              "mistuning", "coupling", "aero", "options"});
+  const ObjectReader request(body, "");
   const int blades = request.integer("blades", 1, limits.max_blades);
   StabilityRequest parsed;
   require_all({[&] { parsed.flow = read_flow(request); },

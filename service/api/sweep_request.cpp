@@ -17,7 +17,7 @@ std::vector<double> read_sweep(const ObjectReader& request, const char* key, con
     }
     return list;
   }
-  const ObjectReader range = request.object(key, {"from", "to", "points"});
+  const ObjectReader range = request.object(key);
   const double from = range.number("from");
   require(from > 0.0, range.pointer_to("from"), "must be > 0");
   const double to = range.number("to");

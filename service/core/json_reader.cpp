@@ -99,15 +99,9 @@ double finite_number(const nlohmann::json& value, const std::string& pointer) {
   return number;
 }
 
-ObjectReader::ObjectReader(const nlohmann::json& value, std::string pointer,
-                           std::initializer_list<const char*> allowed)
+ObjectReader::ObjectReader(const nlohmann::json& value, std::string pointer)
     : value_(value), pointer_(std::move(pointer)) {
   require(value_.is_object(), pointer_, "must be an object");
-  for (const auto& [key, unused] : value_.items()) {
-    bool known = false;
-    for (const char* name : allowed) known = known || key == name;
-    require(known, pointer_ + "/" + pointer_token(key), "is not a known field");
-  }
 }
 
 bool ObjectReader::has(const char* key) const { return value_.contains(key); }
@@ -163,9 +157,8 @@ std::vector<double> ObjectReader::numbers(const char* key) const {
   return numbers;
 }
 
-ObjectReader ObjectReader::object(const char* key,
-                                  std::initializer_list<const char*> allowed) const {
-  return ObjectReader(at(key), pointer_to(key), allowed);
+ObjectReader ObjectReader::object(const char* key) const {
+  return ObjectReader(at(key), pointer_to(key));
 }
 
 }  // namespace indicial::service

@@ -13,12 +13,14 @@ namespace indicial::service {
 // Parses a request body; malformed JSON (including invalid UTF-8) is a 400 RequestError.
 nlohmann::json parse_request_body(const std::string& body);
 
-// A view of one JSON object of a request at `pointer`.
+// A view of one JSON object of a request at `pointer`. Which keys an object may have is the
+// published schema's rule (every object schema forbids additional properties, and every request
+// is validated against it before a reader sees it): a reader reads the keys it knows and ignores
+// no rule of its own about the others.
 class ObjectReader {
  public:
-  // Requires `value` to be an object; `allowed` lists its permitted keys (others are rejected).
-  ObjectReader(const nlohmann::json& value, std::string pointer,
-               std::initializer_list<const char*> allowed);
+  // Requires `value` to be an object.
+  ObjectReader(const nlohmann::json& value, std::string pointer);
 
   bool has(const char* key) const;
   std::string pointer_to(const char* key) const { return pointer_ + "/" + key; }
@@ -32,7 +34,7 @@ class ObjectReader {
   bool boolean_or(const char* key, bool fallback) const;
   std::string string(const char* key) const;
   std::vector<double> numbers(const char* key) const;  // an array of finite numbers
-  ObjectReader object(const char* key, std::initializer_list<const char*> allowed) const;
+  ObjectReader object(const char* key) const;
 
  private:
   const nlohmann::json& value_;

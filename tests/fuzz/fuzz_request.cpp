@@ -19,19 +19,13 @@ using namespace indicial::service;
 constexpr const char* kRequestSchemas[] = {"CoefficientsRequest", "FitRequest", "JobRequest",
                                            "StabilityRequest", "ForcesRequest"};
 
-// A reader either accepts the request or rejects it with a problem; an unknown field it names
-// must be there in the request.
+// A reader either accepts the request or rejects it with a problem.
 template <typename Reader>
-void accept_or_reject(const nlohmann::json& request, Reader read) {
+void accept_or_reject(Reader read) {
   try {
     read();
   } catch (const RequestError& error) {
     fuzz::check_problem(error);
-    for (const FieldError& field : error.errors()) {
-      if (field.message != "is not a known field") continue;
-      fuzz::check(request.contains(nlohmann::json::json_pointer(field.pointer)),
-                  "unknown field '" + field.pointer + "' is not in the request");
-    }
   }
 }
 
@@ -54,8 +48,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   const Limits limits;
-  accept_or_reject(request, [&] { read_coefficients_request(request, limits); });
-  accept_or_reject(request, [&] { read_fit_request(request, limits); });
-  accept_or_reject(request, [&] { check_job_limits(request, limits); });
+  accept_or_reject([&] { read_coefficients_request(request, limits); });
+  accept_or_reject([&] { read_fit_request(request, limits); });
+  accept_or_reject([&] { check_job_limits(request, limits); });
   return 0;
 }

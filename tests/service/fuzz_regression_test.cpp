@@ -3,7 +3,6 @@
 #include <string>
 
 #include "canonical_json.h"
-#include "coefficients_request.h"
 #include "digests.h"
 #include "json_reader.h"
 
@@ -53,26 +52,6 @@ TEST_CASE("brackets inside strings do not count as nesting", "[fuzz]") {
   const std::string parsed =
       parse_request_body("{\"a\":\"" + brackets + "\"}")["a"].get<std::string>();
   CHECK(parsed == brackets);
-}
-
-std::string unknown_field_pointer(const std::string& body) {
-  try {
-    read_coefficients_request(parse_request_body(body), Limits{});
-  } catch (const RequestError& error) {
-    REQUIRE(error.errors().size() == 1);
-    CHECK(error.errors()[0].message == "is not a known field");
-    return error.errors()[0].pointer;
-  }
-  FAIL("a request with an unknown field was accepted");
-  return "";
-}
-
-TEST_CASE("an unknown field's pointer escapes ~ and / as RFC 6901 says", "[fuzz]") {
-  // RFC 6901 section 5: "/a~1b" names the key "a/b", "/m~0n" the key "m~n".
-  CHECK(unknown_field_pointer(R"({"a/b": 1})") == "/a~1b");
-  CHECK(unknown_field_pointer(R"({"m~n": 1})") == "/m~0n");
-  CHECK(unknown_field_pointer(R"({"~x": 1})") == "/~0x");
-  CHECK(unknown_field_pointer(R"({"cascade": {"stagger_deg": 0, "~1": 2}})") == "/cascade/~01");
 }
 
 }  // namespace

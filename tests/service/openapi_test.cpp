@@ -238,7 +238,8 @@ TEST_CASE("schemas keep to the subset draft-07 and OpenAPI 3.1 share", "[schema]
           if (key == "exclusiveMinimum" || key == "exclusiveMaximum") CHECK(value.is_number());
         }
         if (schema.contains("properties")) {
-          CHECK(schema.contains("additionalProperties"));  // unknown fields are rejected
+          // Unknown fields are rejected here, and only here: the typed readers rely on it.
+          CHECK(schema.value("additionalProperties", json(true)) == json(false));
           for (const auto& [name, sub] : schema["properties"].items()) {
             check_schema(sub, pointer + "/properties/" + name);
           }
