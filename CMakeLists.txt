@@ -6,7 +6,6 @@ option(INDICIAL_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(INDICIAL_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 set(INDICIAL_SANITIZE "" CACHE STRING "Sanitizers for every target: address,undefined | thread")
 option(INDICIAL_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
-option(INDICIAL_PRECOMPILED_HEADERS "Precompile the large library headers of each target" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -25,15 +24,6 @@ if(INDICIAL_SANITIZE)
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${INDICIAL_SANITIZE})
 endif()
-
-# indicial_precompile(target header...): the headers every source of the target would parse
-# again (Eigen, nlohmann-json, Catch2, cpp-httplib: most of a source's compile time), parsed once
-# per target. Off, each source includes what it uses as usual.
-function(indicial_precompile target)
-  if(INDICIAL_PRECOMPILED_HEADERS)
-    target_precompile_headers(${target} PRIVATE ${ARGN})
-  endif()
-endfunction()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)

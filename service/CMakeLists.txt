@@ -3,8 +3,6 @@
 #   core <- store (SQLite), http (cpp-httplib) <- api (the operations, on the engine) <- jobs,
 #        report (the HTML pages) <- app (the routes) <- cli (the indicial binary)
 #
-# indicial_service_layer(name header...) precompiles the large headers most of its sources share.
-#
 # A layer's public include directory is its own folder, so a header of a layer that is not
 # linked does not resolve: a dependency that goes up or sideways is a build error.
 function(indicial_service_layer name)
@@ -12,9 +10,6 @@ function(indicial_service_layer name)
   list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
   add_library(indicial_${name} STATIC ${sources})
   target_include_directories(indicial_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  if(ARGN)
-    indicial_precompile(indicial_${name} ${ARGN})
-  endif()
 endfunction()
 
 add_subdirectory(core)

@@ -1,8 +1,5 @@
 include(Catch)
 find_package(EXPAT REQUIRED)  # the XML parser of the picture tests (service/svg_document.h)
-# test_main.cpp defines CATCH_CONFIG_MAIN before it includes Catch2, which then compiles its
-# runner there: that needs the header itself, not the precompiled one.
-set_source_files_properties(test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 # indicial_test_program(name source...): a Catch2 program of test sources, with the engine's
 # internal headers (kernel, wakes, quadrature) for the tests of those parts and the path of the
@@ -14,7 +11,6 @@ function(indicial_test_program name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
   target_compile_definitions(${name} PRIVATE INDICIAL_BINARY="$<TARGET_FILE:indicial>"
                              INDICIAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  indicial_precompile(${name} <catch2/catch.hpp> <Eigen/Dense> <nlohmann/json.hpp>)
   add_dependencies(${name} indicial)
 endfunction()
 

@@ -1,10 +1,7 @@
 # The operations: request readers, the published schema, the engine calls and the documents
 # they answer with.
 find_path(VALIJSON_INCLUDE_DIR valijson/validator.hpp REQUIRED)
-indicial_service_layer(api <nlohmann/json.hpp> <Eigen/Dense>)
-# GCC 12's middle-end warnings about std::string inlined into valijson misfire differently when
-# the standard headers come from a precompiled header: this one source includes its own.
-set_source_files_properties(schema_validator.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+indicial_service_layer(api)
 target_include_directories(indicial_api SYSTEM PRIVATE ${VALIJSON_INCLUDE_DIR})
 find_package(ZLIB REQUIRED)  # crc32 of the .npz entries
 target_link_libraries(indicial_api PUBLIC indicial_store indicial_core indicial_engine
