@@ -5,6 +5,7 @@
 #include "forced_response_request.h"
 #include "input_errors.h"
 #include "job_request.h"
+#include "schema_validator.h"
 #include "sweep_request.h"
 #include "violations.h"
 
@@ -21,8 +22,7 @@ std::vector<std::vector<double>*> lists_of(MistuningPattern& pattern) {
 }
 
 MistuningPattern read_pattern(const nlohmann::json& value, const std::string& pointer) {
-  const ObjectReader entry(value, pointer,
-                           {"frequency", "bending_stiffness", "torsion_stiffness", "mass"});
+  const ObjectReader entry(value, pointer);
   MistuningPattern pattern;
   const std::vector<std::vector<double>*> lists = lists_of(pattern);
   for (int p = 0; p < 4; ++p) {
@@ -33,8 +33,7 @@ MistuningPattern read_pattern(const nlohmann::json& value, const std::string& po
 
 // request["distribution"]: {"seed", "samples", "standard_deviation": {...}} or {"patterns"}.
 void read_distribution(const ObjectReader& request, MistuningSweep& sweep) {
-  const ObjectReader distribution =
-      request.object("distribution", {"seed", "samples", "standard_deviation", "patterns"});
+  const ObjectReader distribution = request.object("distribution");
   if (distribution.has("patterns")) {
     require(!distribution.has("samples") && !distribution.has("standard_deviation") &&
                 !distribution.has("seed"),
@@ -53,8 +52,7 @@ void read_distribution(const ObjectReader& request, MistuningSweep& sweep) {
   MistuningDistribution& d = sweep.distribution;
   d.seed = static_cast<std::uint64_t>(distribution.integer("seed", 0, 2147483647));
   d.samples = distribution.integer("samples", 1, kMaxSweepSamples);
-  const ObjectReader deviation = distribution.object(
-      "standard_deviation", {"frequency", "bending_stiffness", "torsion_stiffness", "mass"});
+  const ObjectReader deviation = distribution.object("standard_deviation");
   d.frequency_deviation = deviation.number_or("frequency", 0.0);
   d.bending_stiffness_deviation = deviation.number_or("bending_stiffness", 0.0);
   d.torsion_stiffness_deviation = deviation.number_or("torsion_stiffness", 0.0);
@@ -104,9 +102,9 @@ nlohmann::json mistuning_json(const MistuningSweep& sweep, const MistuningPatter
 
 MistuningSweepRequest read_mistuning_sweep_request(const nlohmann::json& body,
                                                    const Limits& limits) {
-  const ObjectReader request(body, "",
-                             {"cascade", "blades", "fit", "fit_id", "flow", "structure", "coupling",
-                              "aero", "distribution", "forcing", "frequency"});
+  // The shape rules are the published schema's, as for every request of the service.
+  SchemaValidator::published().require_valid("MistuningSweepRequest", body);
+  const ObjectReader request(body, "");
   const int blades = request.integer("blades", 1, limits.max_blades);
   MistuningSweepRequest parsed;
   MistuningSweep& sweep = parsed.sweep;
