@@ -35,10 +35,6 @@ MistuningPattern read_pattern(const nlohmann::json& value, const std::string& po
 void read_distribution(const ObjectReader& request, MistuningSweep& sweep) {
   const ObjectReader distribution = request.object("distribution");
   if (distribution.has("patterns")) {
-    require(!distribution.has("samples") && !distribution.has("standard_deviation") &&
-                !distribution.has("seed"),
-            distribution.pointer_to("patterns"),
-            "listed patterns take no seed, samples or standard_deviation");
     const nlohmann::json& list = distribution.at("patterns");
     require(list.is_array() && !list.empty() && list.size() <= kMaxSweepSamples,
             distribution.pointer_to("patterns"),

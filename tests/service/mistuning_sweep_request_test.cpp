@@ -77,8 +77,12 @@ TEST_CASE("a bad mistuning sweep is refused at the field's pointer", "[mistuning
   body = example();
   body["distribution"] = {{"patterns", {{{"mass", {0.0, 0.1, 0.2}}}}}};
   CHECK(rejected_pointer(body) == "/distribution/patterns/0/mass");
+  // Listed patterns take no seed (the schema's rule).
   body["distribution"] = {{"patterns", {{{"mass", {0.0, 0.1, 0.2, 0.0}}}}}, {"seed", 1}};
-  CHECK(rejected_pointer(body) == "/distribution/patterns");
+  CHECK(rejected_pointer(body) == "/distribution/seed");
+  body = example();
+  body["distribution"]["standard_deviation"]["frequncy"] = 0.01;
+  CHECK(rejected_pointer(body) == "/distribution/standard_deviation/frequncy");
   body["distribution"] = {{"patterns", {{{"mass", {0.0, 0.1, 0.2, 0.0}}}}}};
   CHECK(rejected_pointer(body) == "(accepted)");
 }
