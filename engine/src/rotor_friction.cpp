@@ -55,7 +55,7 @@ RotorFriction::RotorFriction(const FrictionDampers& friction, int blades,
       peak_h_(blades, 0.0),
       peak_a_(blades, 0.0) {
   validate(friction, blades);
-  const double dynamic_pressure = flow.density * flow.velocity * flow.velocity;
+  const EngineUnits units(flow);
   for (const FrictionContacts& given : friction.contacts) {
     const std::string field = "friction/" + given.place_name();
     const std::vector<double> slip =
@@ -64,12 +64,11 @@ RotorFriction::RotorFriction(const FrictionDampers& friction, int blades,
         contact_values(given.contact_stiffness, field + "/contact_stiffness", blades);
     Contact contact{given.place, given.dof == FrictionContacts::Dof::bending ? 0 : 1, {}};
     const int d = contact.dof;
-    // Force [N/m or N] per rho U^2 c^(1 + d); stiffness as the blade's (engine_stiffness).
-    const double force_scale = dynamic_pressure * std::pow(flow.chord, 1 + d);
+    // A slip force as the lift or moment, a contact stiffness as the blade's own.
+    const double force_scale = d == 0 ? units.lift : units.moment;
     InterbladeCoupling springs;
     for (int n = 0; n < blades; ++n) {
-      contact.elements.emplace_back(slip[n] / force_scale,
-                                    engine_stiffness(stiffness[n], d, d, flow));
+      contact.elements.emplace_back(slip[n] / force_scale, stiffness[n] / units.stiffness(d, d));
     }
     if (given.place == FrictionContacts::Place::shroud) {
       (d == 0 ? springs.bending_stiffness : springs.torsion_stiffness) = stiffness;
@@ -126,12 +125,12 @@ FrictionSummary RotorFriction::summary(const FlowConditions& flow) const {
       }
     }
   }
-  // Energy per rho U^2 c^2 [J/m], H = h / c.
-  const double c = flow.chord, u = flow.velocity;
+  // Energy per rho U^2 c^2 [J/m] (a moment times an angle), H = h / c.
+  const EngineUnits units(flow);
   FrictionSummary summary{energy, peak_h_, peak_a_};
   for (int n = 0; n < blades_; ++n) {
-    summary.dissipated_energy[n] *= flow.density * u * u * c * c;
-    summary.peak_h[n] *= c;
+    summary.dissipated_energy[n] *= units.moment;
+    summary.peak_h[n] *= units.length;
   }
   return summary;
 }

@@ -16,7 +16,7 @@ std::vector<double> contact_values(const ObjectReader& contact, const char* key)
 }
 
 FrictionContacts read_contacts(const ObjectReader& friction, const char* place) {
-  const ObjectReader contact = friction.object(place, {"dof", "slip_force", "contact_stiffness"});
+  const ObjectReader contact = friction.object(place);
   FrictionContacts contacts;
   contacts.place = std::string(place) == "shroud" ? FrictionContacts::Place::shroud
                                                   : FrictionContacts::Place::root;
@@ -34,7 +34,7 @@ FrictionContacts read_contacts(const ObjectReader& friction, const char* place) 
 FrictionDampers read_friction(const ObjectReader& request, int blades) {
   FrictionDampers friction;
   if (!request.has("friction")) return friction;
-  const ObjectReader object = request.object("friction", {"shroud", "root", "amplitude_window"});
+  const ObjectReader object = request.object("friction");
   for (const char* place : {"shroud", "root"}) {
     if (object.has(place)) friction.contacts.push_back(read_contacts(object, place));
   }
