@@ -431,8 +431,8 @@ void RotorMarcher::record(double s, const VectorXcd& z, const VectorXcd& dz) {
   }
   if (friction_) {
     for (int n = 0; n < blades_; ++n) {
-      out.friction_lift(row, n) = q * friction_->force_h()[n];
-      out.friction_moment(row, n) = q * c * friction_->force_a()[n];
+      out.friction_lift(row, n) = units.lift * friction_->force_h()[n];
+      out.friction_moment(row, n) = units.moment * friction_->force_a()[n];
     }
   }
 }
