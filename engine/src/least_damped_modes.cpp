@@ -79,6 +79,12 @@ class ShiftInvert {
   Eigen::PartialPivLU<MatrixXcd> lu_;
 };
 
+// The share in the blade states above which a converged eigenvector is a blade mode, below which
+// a root of the lag states. The two are far apart but blade modes need not be blade-dominated: a
+// 24-blade mistuned rotor on fitted cascade aerodynamics has blade modes of share 0.42 and lag
+// roots of share below 0.01.
+constexpr double kLeastStructuralShare = 0.1;
+
 // The frequency [U/c] of the mean blade's least-damped tuned mode, over every phase angle.
 double least_damped_tuned_frequency(const detail::RotorStructure& structure,
                                     const AeroStateSpace& aero, const FlowConditions& flow) {
@@ -142,7 +148,7 @@ LeastDampedModes least_damped_modes(const std::vector<BladeProperties>& blades,
   // residual |h y_m|; the basis grows in blocks of 8 until the least-damped converged blade mode
   // is the same at two sizes and at least `count` blade modes have converged.
   const int n = system.size;
-  const int largest = std::min(n, 400);
+  const int largest = std::min(n, std::max(400, 8 * b));
   MatrixXcd basis(n, largest + 1);
   MatrixXcd hessenberg = MatrixXcd::Zero(largest + 1, largest);
   for (int i = 0; i < n; ++i) basis(i, 0) = Complex(std::sin(1.3 * i + 0.7), std::cos(0.37 * i));
@@ -175,7 +181,7 @@ LeastDampedModes least_damped_modes(const std::vector<BladeProperties>& blades,
       if (!converged || lambda.imag() <= 0.0) continue;
       const VectorXcd z = basis.leftCols(m) * y;
       const double share = detail::structural_share(system, z);
-      if (share < 0.5) continue;  // a root of the lag states
+      if (share < kLeastStructuralShare) continue;  // a root of the lag states
       modes.emplace_back(detail::mode_of(lambda, share, flow), z);
     }
     std::sort(modes.begin(), modes.end(), [](const auto& a, const auto& c) {
@@ -204,8 +210,10 @@ RotorStability rotor_stability(const std::vector<BladeProperties>& blades,
   const int b = model.blades();
   result.mistuned = detail::RotorStructure(blades, flow, b, interblade).mistuned();
   if (result.mistuned) {
+    // Every blade mode of positive frequency (2B of them), so that the least damped is among
+    // them whatever the mistuning: a search for a few stops at the family nearest the shift.
     const LeastDampedModes search =
-        least_damped_modes(blades, flow, model, coupling, 8, 256, interblade);
+        least_damped_modes(blades, flow, model, coupling, 2 * b, 256, interblade);
     result.least_damped = search.modes.front();
     result.modes_examined = static_cast<int>(search.modes.size());
   } else {

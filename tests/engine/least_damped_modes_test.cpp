@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "aero_test_models.h"
+#include "indicial/cascade_fit.h"
 #include "indicial/damping.h"
 #include "indicial/march.h"
 #include "indicial/stability.h"
@@ -147,4 +148,43 @@ TEST_CASE("the in-air decay time is closer to the eigenvalue's than the in-vacuu
     CHECK(error_in_air < error_vacuum + 1e-3);
     CHECK(error_in_air < 0.035);
   }
+}
+
+namespace {
+
+// Each blade's natural frequencies scaled by 1 + d_n (both stiffnesses by (1 + d_n)^2), d_n
+// uniform on [-spread, spread] from a linear congruential sequence started at `seed`.
+std::vector<BladeProperties> frequency_scattered_rotor(int blades, double spread, unsigned seed) {
+  std::vector<BladeProperties> rotor(blades, reference_blade());
+  for (BladeProperties& blade : rotor) {
+    seed = seed * 1103515245u + 12345u;
+    const double d = spread * (((seed >> 8) % 10001u) / 10000.0 * 2.0 - 1.0);
+    blade.bending_stiffness *= (1.0 + d) * (1.0 + d);
+    blade.torsion_stiffness *= (1.0 + d) * (1.0 + d);
+  }
+  return rotor;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "the stability verdict of a 24-blade rotor with scattered frequencies is the dense solve's",
+    "[stability][least_damped]") {
+  // Fitted cascade aerodynamics (s/c 1, stagger 30 deg, pivot at mid-chord): its blade modes
+  // hold less than half of their eigenvectors in the blade states, and its least-damped mistuned
+  // mode is several hertz from the shift at the least-damped tuned one.
+  static const RotorAeroModel model = [] {
+    CascadeFitOptions options;
+    options.rational.poles = 2;
+    return fit_rotor(Cascade{30.0 * kPi / 180.0, 1.0, 0.5, 0.0}, 24, options);
+  }();
+  const unsigned seed = GENERATE(1u, 5u, 6u);
+  INFO("seed " << seed);
+  const auto rotor = frequency_scattered_rotor(24, 0.035, seed);
+  const auto dense = rotor_modes(rotor, reference_flow(), model);
+  const AeroelasticMode& reference = least_damped_of(dense);
+  const RotorStability verdict = rotor_stability(rotor, reference_flow(), model);
+  CHECK(verdict.modes_examined == 48);
+  CHECK(std::abs(verdict.least_damped.mode.eigenvalue - reference.eigenvalue) <
+        1e-9 * std::abs(reference.eigenvalue));
 }

@@ -90,9 +90,11 @@ std::vector<BladeDecayTimes> eigen_decay_times(const std::vector<BladeProperties
 // the imaginary axis at the frequency of the mean blade's least-damped tuned mode. Each shifted
 // solve eliminates the lag and velocity states and solves with one 2B x 2B LU factorisation.
 // The Krylov basis grows until the least-damped converged mode is the same at two sizes and at
-// least `count` blade modes have converged (residual 1e-10); it throws when 400 vectors do not
-// settle. Systems of at most `dense_limit` states are solved densely instead (every blade mode,
-// exactly, for less than the search costs there); 0 always searches.
+// least `count` blade modes have converged (residual 1e-10); it throws when max(400, 8 B) vectors
+// do not settle. Only count = 2 B (every blade mode of positive frequency) guarantees the least
+// damped: a smaller count stops at the modes nearest the shift. Systems of at most `dense_limit`
+// states are solved densely instead (every blade mode, exactly, for less than the search costs
+// there); 0 always searches.
 struct LeastDampedModes {
   std::vector<RotorMode> modes;  // the converged structural modes, least damped first
   int krylov_dimension = 0;      // Arnoldi vectors = shifted solves (0: solved densely)
@@ -103,7 +105,8 @@ LeastDampedModes least_damped_modes(const std::vector<BladeProperties>& blades,
                                     const InterbladeCoupling& interblade = {});
 
 // The stability verdict of a rotor: the least-damped structural mode of the whole rotor (per
-// IBPA for a tuned rotor, least_damped_modes for a mistuned one) and whether every mode decays.
+// IBPA for a tuned rotor, least_damped_modes of all 2 B blade modes for a mistuned one) and
+// whether every mode decays.
 struct RotorStability {
   bool stable = true;      // the least-damped mode decays (damping ratio > 0)
   bool mistuned = false;   // the modes are of the whole mistuned rotor, not per IBPA
