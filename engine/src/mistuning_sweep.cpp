@@ -29,10 +29,7 @@ void require_pattern_list(const std::vector<double>& deviations, int blades, int
 }
 
 // The stability verdict of a sample's rotor: per IBPA when its waves are independent, else from
-// the dense solve of every mode of the whole rotor. (The shift-invert search of rotor_stability
-// missed the least-damped mode of 39 of 40 rotors of B = 24 blades with random frequency
-// mistuning of 2 %: it converged on torsion modes near its shift and never found the lightly
-// damped bending modes 5 Hz above.)
+// the dense solve of every mode of the whole rotor, exact at the sizes a sweep allows.
 RotorStability sample_stability(const std::vector<BladeProperties>& blades,
                                 const MistuningSweep& sweep, const RotorAeroModel& model) {
   if (!detail::RotorStructure(blades, sweep.flow, sweep.blades, sweep.interblade).mistuned())
