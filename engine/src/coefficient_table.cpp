@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "coefficient_rows.h"
 #include "compressible_solver.h"
 #include "indicial/coefficient_envelope.h"
 #include "indicial/coefficients.h"
@@ -31,6 +32,13 @@ class SharedWakeSolvers {
   UnsteadyCoefficients at(double ibpa, double k) {
     const CoefficientSolver& solver = solver_for(ibpa);
     return solver.loads(k, solver.glauert_coefficients(k, own_projection(solver, k)));
+  }
+
+  // The gust coefficients at phase angle `ibpa` and k >= 0.
+  GustCoefficients gust(double ibpa, double k) {
+    const CoefficientSolver& solver = solver_for(ibpa);
+    const Eigen::VectorXcd a = solver.gust_glauert_coefficients(k, own_projection(solver, k));
+    return {solver.lift(k, a), solver.moment(k, a)};
   }
 
   // The relative size of the Glauert series' tail at `ibpa` and k >= 0: max |a_n| over the last
@@ -89,21 +97,9 @@ class SharedWakeSolvers {
 
 namespace {
 
-UnsteadyCoefficients conjugate(const UnsteadyCoefficients& c) {
-  return {std::conj(c.lift_h), std::conj(c.lift_alpha), std::conj(c.moment_h),
-          std::conj(c.moment_alpha)};
-}
-
 double largest(const UnsteadyCoefficients& c) {
   return std::max(
       {std::abs(c.lift_h), std::abs(c.lift_alpha), std::abs(c.moment_h), std::abs(c.moment_alpha)});
-}
-
-bool finite(const UnsteadyCoefficients& c) {
-  for (const std::complex<double>& value : {c.lift_h, c.lift_alpha, c.moment_h, c.moment_alpha}) {
-    if (!std::isfinite(value.real()) || !std::isfinite(value.imag())) return false;
-  }
-  return true;
 }
 
 // max |C_coarse - C_fine| / max |C_fine| over the four coefficients.
@@ -208,12 +204,14 @@ CoefficientTable coefficient_table(const Cascade& cascade, const std::vector<dou
   for (double ibpa : ibpas) {
     for (double k : reduced_frequencies) {
       poll_abandon(options.abandon);
-      const UnsteadyCoefficients c = solvers->at(k >= 0.0 ? ibpa : -ibpa, std::abs(k));
-      if (!finite(c)) {
+      const double solved_ibpa = k >= 0.0 ? ibpa : -ibpa;
+      CoefficientRow row{ibpa, k, solvers->at(solved_ibpa, std::abs(k)), std::nullopt, {}};
+      if (options.gust) row.gust = solvers->gust(solved_ibpa, std::abs(k));
+      if (!finite(row)) {
         throw InputError("cascade", "the coefficients at this geometry and k = " +
                                         std::to_string(k) + " are not finite");
       }
-      table.rows.push_back({ibpa, k, k >= 0.0 ? c : conjugate(c)});
+      table.rows.push_back(k >= 0.0 ? row : mirrored(cascade, row));
     }
   }
   summary.terms = solvers->terms();

@@ -30,6 +30,7 @@ struct CoefficientSolver::Setup {
   Eigen::RowVectorXcd second_moment;            // int gamma x^2
   Eigen::VectorXcd response_uniform;            // bound^-1 (projection of w = 1)
   Eigen::VectorXcd response_linear;             // bound^-1 (projection of w = x - x_ea)
+  Eigen::VectorXd position;                     // the field points x_a
   WakeField wakes;                              // other wakes near, all wakes far
   std::shared_ptr<const OwnWake> own_wake;
   SolverWork work;
@@ -120,8 +121,8 @@ CoefficientSolver::CoefficientSolver(const Cascade& cascade, double ibpa, int te
   system -= (s.projector * others * basis) / (2.0 * kPi);
   s.bound.compute(system);
 
-  Eigen::VectorXcd position(points);
-  for (int a = 0; a < points; ++a) position(a) = x[a];
+  s.position = Eigen::Map<const Eigen::VectorXd>(x.data(), points);
+  const Eigen::VectorXcd position = s.position.cast<Complex>();
   s.circulation = basis.colwise().sum();
   s.first_moment = position.transpose() * basis;
   s.second_moment = position.array().square().matrix().transpose() * basis;
@@ -147,41 +148,68 @@ UnsteadyCoefficients CoefficientSolver::at(Complex k) const {
   return loads(k, glauert_coefficients(k, own_wake_projection(k)));
 }
 
+GustCoefficients CoefficientSolver::gust(double k) const {
+  const Eigen::VectorXcd a = gust_glauert_coefficients(k, own_wake_projection(k));
+  return {lift(k, a), moment(k, a)};
+}
+
+namespace {
+
+// The solution of the bound system plus the wakes' rank-one term u Gamma^T (Sherman-Morrison),
+// given the bound system's solution `bound_response` and u's `wake_response`.
+Eigen::VectorXcd with_wake(const Eigen::VectorXcd& bound_response,
+                           const Eigen::VectorXcd& wake_response,
+                           const Eigen::RowVectorXcd& circulation) {
+  const Complex denominator = 1.0 + (circulation * wake_response)(0);
+  const Complex gamma = (circulation * bound_response)(0);
+  return bound_response - wake_response * (gamma / denominator);
+}
+
+}  // namespace
+
 CoefficientSolver::GlauertCoefficients CoefficientSolver::glauert_coefficients(
     Complex k, const Eigen::VectorXcd& own_wake_projection) const {
   const Setup& s = *setup_;
   const Complex jk = kI * k;
-  // Wake downwash (j k Gamma / 2 pi) W(x): a rank-one term u Gamma^T, solved by Sherman-Morrison.
+  // Wake downwash (j k Gamma / 2 pi) W(x): a rank-one term u Gamma^T.
   const Eigen::VectorXcd wake_column =
       own_wake_projection + s.projector * s.wakes.downwash(k) / (2.0 * kPi);
   const Eigen::VectorXcd wake_response = s.bound.solve(wake_column);
-  const Complex denominator = 1.0 + (s.circulation * wake_response)(0);
-  auto solve = [&](const Eigen::VectorXcd& bound_response) {
-    const Complex circulation = (s.circulation * bound_response)(0);
-    return Eigen::VectorXcd(bound_response - wake_response * (circulation / denominator));
-  };
-  return {solve(s.response_uniform), solve(s.response_uniform + jk * s.response_linear)};
+  return {with_wake(s.response_uniform, wake_response, s.circulation),
+          with_wake(s.response_uniform + jk * s.response_linear, wake_response, s.circulation)};
+}
+
+Eigen::VectorXcd CoefficientSolver::gust_glauert_coefficients(
+    double k, const Eigen::VectorXcd& own_wake_projection) const {
+  const Setup& s = *setup_;
+  const Eigen::VectorXcd wake_column =
+      own_wake_projection + s.projector * s.wakes.downwash(k) / (2.0 * kPi);
+  // The blades induce -exp(-j k x), cancelling the gust's upwash on the reference blade.
+  const Eigen::VectorXcd upwash = -(-kI * k * s.position.cast<Complex>()).array().exp();
+  return with_wake(s.bound.solve(s.projector * upwash), s.bound.solve(wake_column), s.circulation);
+}
+
+// dp = gamma + j k int_0^x gamma: L = int dp, M = int dp (x - x_ea).
+Complex CoefficientSolver::lift(Complex k, const Eigen::VectorXcd& a) const {
+  const Setup& s = *setup_;
+  const Complex gamma0 = (s.circulation * a)(0);
+  const Complex gamma1 = (s.first_moment * a)(0);
+  return gamma0 + kI * k * (gamma0 - gamma1);
+}
+
+Complex CoefficientSolver::moment(Complex k, const Eigen::VectorXcd& a) const {
+  const Setup& s = *setup_;
+  const double x_ea = s.elastic_axis;
+  const Complex gamma0 = (s.circulation * a)(0);
+  const Complex gamma1 = (s.first_moment * a)(0);
+  const Complex gamma2 = (s.second_moment * a)(0);
+  return gamma1 - x_ea * gamma0 + kI * k * (0.5 * (gamma0 - gamma2) - x_ea * (gamma0 - gamma1));
 }
 
 UnsteadyCoefficients CoefficientSolver::loads(Complex k,
                                               const GlauertCoefficients& solution) const {
-  const Setup& s = *setup_;
-  const Complex jk = kI * k;
-  // dp = gamma + j k int_0^x gamma: L = int dp, M = int dp (x - x_ea).
-  const double x_ea = s.elastic_axis;
-  auto lift = [&](const Eigen::VectorXcd& a) {
-    const Complex gamma0 = (s.circulation * a)(0);
-    const Complex gamma1 = (s.first_moment * a)(0);
-    return gamma0 + jk * (gamma0 - gamma1);
-  };
-  auto moment = [&](const Eigen::VectorXcd& a) {
-    const Complex gamma0 = (s.circulation * a)(0);
-    const Complex gamma1 = (s.first_moment * a)(0);
-    const Complex gamma2 = (s.second_moment * a)(0);
-    return gamma1 - x_ea * gamma0 + jk * (0.5 * (gamma0 - gamma2) - x_ea * (gamma0 - gamma1));
-  };
-  return {lift(solution.bending), lift(solution.pitching), moment(solution.bending),
-          moment(solution.pitching)};
+  return {lift(k, solution.bending), lift(k, solution.pitching), moment(k, solution.bending),
+          moment(k, solution.pitching)};
 }
 
 }  // namespace indicial

@@ -7,6 +7,7 @@
 #include "compressible_kernel.h"
 #include "glauert_log_integrals.h"
 #include "indicial/coefficient_envelope.h"
+#include "radiated_modes.h"
 
 namespace indicial {
 namespace {
@@ -87,22 +88,32 @@ Complex CompressibleSolver::moment(const Eigen::VectorXcd& a) const {
   return Complex((first_moment_ * a)(0)) - cascade_.elastic_axis * lift(a);
 }
 
-UnsteadyCoefficients CompressibleSolver::at(double k) const {
-  // Normal velocity of the blade: hdot = 1 (bending), alpha = 1: 1 + j k (x - x_ea) (pitch).
-  Eigen::MatrixXcd upwash(field_.size(), 2);
+Eigen::MatrixXcd CompressibleSolver::upwash(double k, bool gust) const {
+  // hdot = 1: 1; alpha = 1: 1 + j k (x - x_ea); the gust: -exp(-j k x).
+  Eigen::MatrixXcd w(field_.size(), gust ? 3 : 2);
   for (std::size_t a = 0; a < field_.size(); ++a) {
-    upwash(a, 0) = 1.0;
-    upwash(a, 1) = 1.0 + kI * k * (field_[a] - cascade_.elastic_axis);
+    w(a, 0) = 1.0;
+    w(a, 1) = 1.0 + kI * k * (field_[a] - cascade_.elastic_axis);
+    if (gust) w(a, 2) = -std::exp(-kI * k * field_[a]);
   }
-  const Eigen::MatrixXcd a = pressure_jumps(k, upwash);
+  return w;
+}
+
+UnsteadyCoefficients CompressibleSolver::at(double k) const {
+  const Eigen::MatrixXcd a = pressure_jumps(k, upwash(k, false));
   return {lift(a.col(0)), lift(a.col(1)), moment(a.col(0)), moment(a.col(1))};
 }
 
-CompressibleSolver::GustCoefficients CompressibleSolver::gust(double k) const {
-  Eigen::MatrixXcd upwash(field_.size(), 1);
-  for (std::size_t a = 0; a < field_.size(); ++a) upwash(a, 0) = -std::exp(-kI * k * field_[a]);
-  const Eigen::VectorXcd a = pressure_jumps(k, upwash).col(0);
+GustCoefficients CompressibleSolver::gust(double k) const {
+  const Eigen::VectorXcd a = pressure_jumps(k, upwash(k, true).col(2)).col(0);
   return {lift(a), moment(a)};
+}
+
+CompressibleSolver::Response CompressibleSolver::response(double k) const {
+  const Eigen::MatrixXcd a = pressure_jumps(k, upwash(k, true));
+  return {{lift(a.col(0)), lift(a.col(1)), moment(a.col(0)), moment(a.col(1))},
+          {lift(a.col(2)), moment(a.col(2))},
+          radiated_modes(cascade_, ibpa_, k, a)};
 }
 
 }  // namespace indicial

@@ -25,13 +25,16 @@ class CompressibleSolver {
   // frequency.
   UnsteadyCoefficients at(double k) const;
 
-  // The lift and moment L = rho U c C_Lw W, M = rho U c^2 C_Mw W of a convected vortical gust
-  // whose upwash at blade m is W exp(j (k s + m beta - k x)): the blades induce -W exp(-j k x).
-  struct GustCoefficients {
-    std::complex<double> lift;    // C_Lw
-    std::complex<double> moment;  // C_Mw, about the elastic axis, nose down positive
-  };
+  // The gust coefficients (coefficients.h): the blades induce -W exp(-j k x).
   GustCoefficients gust(double k) const;
+
+  // The coefficients, the gust's and the radiated modes at k >= 0, from one kernel.
+  struct Response {
+    UnsteadyCoefficients coefficients;
+    GustCoefficients gust;
+    std::vector<RadiatedMode> modes;
+  };
+  Response response(double k) const;
 
   int terms() const { return terms_; }
   // Mode-sum terms evaluated so far (direct modes and tail nodes, over all field-source pairs).
@@ -41,6 +44,9 @@ class CompressibleSolver {
   // The Glauert coefficients of the pressure jumps whose upwash is each column of `upwash`
   // (samples at the field points) at k.
   Eigen::MatrixXcd pressure_jumps(double k, const Eigen::MatrixXcd& upwash) const;
+  // The normal velocity of the blade in bending (hdot = 1), in pitch (alpha = 1) and the
+  // opposite of the gust's upwash, at the field points.
+  Eigen::MatrixXcd upwash(double k, bool gust) const;
   std::complex<double> lift(const Eigen::VectorXcd& a) const;
   std::complex<double> moment(const Eigen::VectorXcd& a) const;
 

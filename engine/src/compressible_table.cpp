@@ -4,17 +4,13 @@
 #include <cmath>
 #include <map>
 
+#include "coefficient_rows.h"
 #include "compressible_solver.h"
 #include "indicial/coefficient_envelope.h"
 #include "indicial/input_error.h"
 
 namespace indicial {
 namespace {
-
-UnsteadyCoefficients conjugate(const UnsteadyCoefficients& c) {
-  return {std::conj(c.lift_h), std::conj(c.lift_alpha), std::conj(c.moment_h),
-          std::conj(c.moment_alpha)};
-}
 
 double relative_change(const UnsteadyCoefficients& coarse, const UnsteadyCoefficients& fine) {
   const double change = std::max({std::abs(coarse.lift_h - fine.lift_h),
@@ -24,13 +20,6 @@ double relative_change(const UnsteadyCoefficients& coarse, const UnsteadyCoeffic
   const double scale = std::max({std::abs(fine.lift_h), std::abs(fine.lift_alpha),
                                  std::abs(fine.moment_h), std::abs(fine.moment_alpha)});
   return scale > 0.0 ? change / scale : change;
-}
-
-bool finite(const UnsteadyCoefficients& c) {
-  for (const std::complex<double>& value : {c.lift_h, c.lift_alpha, c.moment_h, c.moment_alpha}) {
-    if (!std::isfinite(value.real()) || !std::isfinite(value.imag())) return false;
-  }
-  return true;
 }
 
 }  // namespace
@@ -59,12 +48,22 @@ CoefficientTable compressible_coefficient_table(const Cascade& cascade,
   for (double ibpa : ibpas) {
     for (double k : reduced_frequencies) {
       poll_abandon(options.abandon);
-      const UnsteadyCoefficients c = solver_for(k >= 0.0 ? ibpa : -ibpa).at(std::abs(k));
-      if (!finite(c)) {
+      const double solved_ibpa = k >= 0.0 ? ibpa : -ibpa;
+      const CompressibleSolver& solver = solver_for(solved_ibpa);
+      CoefficientRow row{ibpa, k, {}, std::nullopt, {}};
+      if (options.gust) {
+        CompressibleSolver::Response response = solver.response(std::abs(k));
+        row.coefficients = response.coefficients;
+        row.gust = response.gust;
+        row.acoustic_modes = std::move(response.modes);
+      } else {
+        row.coefficients = solver.at(std::abs(k));
+      }
+      if (!finite(row)) {
         throw InputError("cascade", "the coefficients at this geometry and k = " +
                                         std::to_string(k) + " are not finite");
       }
-      table.rows.push_back({ibpa, k, k >= 0.0 ? c : conjugate(c)});
+      table.rows.push_back(k >= 0.0 ? row : mirrored(cascade, row));
     }
   }
   for (const auto& [ibpa, solver] : solvers) {

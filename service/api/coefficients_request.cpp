@@ -48,6 +48,7 @@ CoefficientsRequest read_coefficients_request(const nlohmann::json& body, const 
   parsed.rotor = read_rotor(request, limits, true);
   parsed.reduced_frequencies = read_reduced_frequencies(request, limits);
   parsed.terms = read_solver_terms(request);
+  parsed.gust = request.boolean_or("gust", false);
   const auto rows =
       static_cast<std::int64_t>(parsed.rotor.ibpas.size() * parsed.reduced_frequencies.size());
   const bool compressible = parsed.cascade.geometry.mach > 0.0;
@@ -59,12 +60,36 @@ CoefficientsRequest read_coefficients_request(const nlohmann::json& body, const 
   return parsed;
 }
 
+namespace {
+
+nlohmann::json mode_pressure_json(const ModePressure& pressure) {
+  return {{"P_h", complex_json(pressure.bending)},
+          {"P_a", complex_json(pressure.pitch)},
+          {"P_w", complex_json(pressure.gust)}};
+}
+
+// The row's cut-on modes: wavenumbers per chord, pressures normalised like the coefficients.
+nlohmann::json acoustic_json(const std::vector<RadiatedMode>& modes) {
+  nlohmann::json cut_on = nlohmann::json::array();
+  for (const RadiatedMode& mode : modes) {
+    cut_on.push_back({{"order", mode.order},
+                      {"circumferential_wavenumber", mode.circumferential_wavenumber},
+                      {"upstream", {{"axial_wavenumber", mode.upstream_wavenumber}}},
+                      {"downstream", {{"axial_wavenumber", mode.downstream_wavenumber}}}});
+    cut_on.back()["upstream"].update(mode_pressure_json(mode.upstream));
+    cut_on.back()["downstream"].update(mode_pressure_json(mode.downstream));
+  }
+  return {{"cut_on", std::move(cut_on)}};
+}
+
+}  // namespace
+
 nlohmann::json coefficients_response(const CoefficientsRequest& request,
                                      const AbandonCheck& abandon) {
   const Cascade& cascade = request.cascade.geometry;
   const CoefficientTable computed =
       coefficient_table(cascade, request.rotor.ibpas, request.reduced_frequencies,
-                        {.terms = request.terms, .abandon = abandon});
+                        {.terms = request.terms, .gust = request.gust, .abandon = abandon});
   const std::vector<CoefficientRow>& rows = computed.rows;
   nlohmann::json table = nlohmann::json::array();
   const std::size_t per_ibpa = request.reduced_frequencies.size();
@@ -76,6 +101,11 @@ nlohmann::json coefficients_response(const CoefficientsRequest& request,
                      {"C_La", complex_json(row.coefficients.lift_alpha)},
                      {"C_Mh", complex_json(row.coefficients.moment_h)},
                      {"C_Ma", complex_json(row.coefficients.moment_alpha)}});
+    if (row.gust) {
+      table.back()["C_Lw"] = complex_json(row.gust->lift);
+      table.back()["C_Mw"] = complex_json(row.gust->moment);
+      table.back()["acoustic"] = acoustic_json(row.acoustic_modes);
+    }
   }
   return {{"cascade", cascade_json(request.cascade)},
           {"conventions", conventions_json()},

@@ -15,6 +15,7 @@ struct CoefficientsRequest {
   RotorSelection rotor;
   std::vector<double> reduced_frequencies;
   std::optional<int> terms;  // Galerkin terms; absent: chosen by the solver's error estimate
+  bool gust = false;         // also C_Lw, C_Mw and the acoustic modes of every row
 };
 
 // The Galerkin resolution of request["options"] ({"terms": 4..128}), absent when not given.

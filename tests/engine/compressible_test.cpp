@@ -259,14 +259,8 @@ TEST_CASE("the reference cascade's Mach dependence matches the classical figures
 TEST_CASE("the gust response tends to Sears for an isolated aerofoil at M -> 0", "[compressible]") {
   // C_Lw -> pi S(k/2) exp(-j k/2), S = C (J0 - j J1) + j J1 with Theodorsen's C; the gust lift
   // acts at the quarter chord. At zero stagger and IBPA pi the neighbours fade like (c/s)^2.
-  const Complex j(0.0, 1.0);
   for (double k : {0.5, 2.0}) {
-    const double sigma = 0.5 * k;
-    const Complex bessel0 = std::cyl_bessel_j(0.0, sigma);
-    const Complex bessel1 = std::cyl_bessel_j(1.0, sigma);
-    const Complex sears =
-        indicial::testing::theodorsen_function(sigma) * (bessel0 - j * bessel1) + j * bessel1;
-    const Complex expected = kPi * sears * std::exp(-j * 0.5 * k);
+    const Complex expected = indicial::testing::sears_gust_lift(k);
     double previous = 1.0;
     for (double pitch : {50.0, 100.0}) {
       Cascade cascade = reference_cascade(1e-6);

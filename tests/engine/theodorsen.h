@@ -16,6 +16,18 @@ inline std::complex<double> theodorsen_function(double kb) {
   return h1 / (h1 + std::complex<double>(0.0, 1.0) * h0);
 }
 
+// Sears' gust lift for the full-chord k with the phase referred to the leading edge:
+// C_Lw = pi S(k/2) exp(-j k/2), S = C (J0 - j J1) + j J1 with Theodorsen's C.
+inline std::complex<double> sears_gust_lift(double k) {
+  const std::complex<double> j(0.0, 1.0);
+  const double sigma = 0.5 * k;
+  const double bessel0 = std::cyl_bessel_j(0.0, sigma);
+  const double bessel1 = std::cyl_bessel_j(1.0, sigma);
+  const std::complex<double> sears =
+      theodorsen_function(sigma) * (bessel0 - j * bessel1) + j * bessel1;
+  return 3.14159265358979323846 * sears * std::exp(-j * sigma);
+}
+
 // Theodorsen's lift and moment (h down, alpha nose up, semichord b = 1/2, pivot a semichords aft
 // of mid-chord) rewritten for h up, alpha nose down and the full-chord k of the engine.
 inline UnsteadyCoefficients theodorsen_coefficients(double k, double elastic_axis) {

@@ -29,12 +29,40 @@ struct UnsteadyCoefficients {
   std::complex<double> moment_alpha;  // C_Ma, moment due to pitch
 };
 
+// L = rho U c C_Lw W and M = rho U c^2 C_Mw W of a vortical gust convected with the stream whose
+// own upwash at blade m is W exp(j (k s + m beta - k x)), x from that blade's leading edge.
+struct GustCoefficients {
+  std::complex<double> lift;    // C_Lw
+  std::complex<double> moment;  // C_Mw, about the elastic axis, nose down positive
+};
+
+// The pressure amplitude P of one acoustic mode far from the row, p = P exp(j (k s + gamma X +
+// sigma_r Y)) (X normal to the row downstream, Y along it through the leading edges), per unit
+// input and normalised like the coefficients: p = rho U P hdot, rho U^2 P alpha, rho U P W.
+struct ModePressure {
+  std::complex<double> bending;  // per unit bending velocity hdot
+  std::complex<double> pitch;    // per unit pitch alpha
+  std::complex<double> gust;     // per unit gust upwash W
+};
+
+// An acoustic mode that propagates (is cut on) at the row's phase angle and frequency.
+struct RadiatedMode {
+  int order = 0;                            // r: sigma_r = (beta + 2 pi r)/s, beta in (-pi, pi]
+  double circumferential_wavenumber = 0.0;  // sigma_r [1/chord]
+  double upstream_wavenumber = 0.0;         // gamma of the wave ahead of the row [1/chord]
+  double downstream_wavenumber = 0.0;       // gamma of the wave behind the row [1/chord]
+  ModePressure upstream;
+  ModePressure downstream;
+};
+
 struct CoefficientOptions {
   // Galerkin terms N (4..kMaxGalerkinTerms). Absent: chosen from the geometry and then raised
   // by half until the accuracy estimate meets `tolerance`.
   std::optional<int> terms;
   // The relative accuracy the automatic choice of N aims at (see CoefficientSummary).
   double tolerance = 1e-10;
+  // Also the gust coefficients and the radiated acoustic modes of every row.
+  bool gust = false;
   // Polled before every solver set-up and every row; true stops the table (ComputationAbandoned).
   AbandonCheck abandon = {};
 };
@@ -75,6 +103,8 @@ class CoefficientSolver {
 
   // The coefficients at reduced frequency k (Re k >= 0; complex k continues analytically).
   UnsteadyCoefficients at(std::complex<double> k) const;
+  // The gust coefficients at real k >= 0.
+  GustCoefficients gust(double k) const;
 
   int terms() const;
   const SolverWork& work() const;
@@ -97,8 +127,14 @@ class CoefficientSolver {
   // The Glauert coefficients at k, given own_wake_projection(k) computed once for many solvers.
   GlauertCoefficients glauert_coefficients(std::complex<double> k,
                                            const Eigen::VectorXcd& own_wake_projection) const;
+  // The Glauert coefficients of the gust's solution at k >= 0.
+  Eigen::VectorXcd gust_glauert_coefficients(double k,
+                                             const Eigen::VectorXcd& own_wake_projection) const;
   // The lift and moment of the Glauert coefficients at k.
   UnsteadyCoefficients loads(std::complex<double> k, const GlauertCoefficients& solution) const;
+  // L = int dp and M = int dp (x - x_ea) of one solution at k, dp = gamma + j k int_0^x gamma.
+  std::complex<double> lift(std::complex<double> k, const Eigen::VectorXcd& a) const;
+  std::complex<double> moment(std::complex<double> k, const Eigen::VectorXcd& a) const;
   // Galerkin projection of the own wake's downwash j k W(x) / (2 pi) at k.
   Eigen::VectorXcd own_wake_projection(std::complex<double> k) const;
 
@@ -110,6 +146,8 @@ struct CoefficientRow {
   double ibpa;               // [rad]
   double reduced_frequency;  // k = omega c / U
   UnsteadyCoefficients coefficients;
+  std::optional<GustCoefficients> gust;      // when CoefficientOptions::gust
+  std::vector<RadiatedMode> acoustic_modes;  // when CoefficientOptions::gust; none at M = 0
 };
 
 struct CoefficientTable {
