@@ -157,8 +157,9 @@ TEST_CASE("no acoustic mode propagates at M = 0; the plane wave does at IBPA 0",
   REQUIRE(plane.size() == 1);
   CHECK(plane[0].order == 0);
   CHECK(plane[0].circumferential_wavenumber == 0.0);
-  CHECK(plane[0].upstream_wavenumber < 0.0);  // travels upstream against the stream
-  CHECK(plane[0].downstream_wavenumber > 0.0);
+  // exp(j (k s + gamma X)) travels at -k/gamma: upstream gamma > 0, downstream gamma < 0.
+  CHECK(plane[0].upstream_wavenumber > 0.0);
+  CHECK(plane[0].downstream_wavenumber < 0.0);
 }
 
 TEST_CASE("the Glauert basis' Fourier transform matches quadrature", "[gust]") {
