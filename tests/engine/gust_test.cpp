@@ -117,6 +117,25 @@ TEST_CASE("negative k gives the conjugate gust at the opposite phase angle", "[g
   const auto table = indicial::coefficient_table(cascade, {1.1, -1.1}, {-0.8, 0.8}, {.gust = true});
   CHECK(table.rows[0].gust->lift == std::conj(table.rows[3].gust->lift));
   CHECK(table.rows[0].gust->moment == std::conj(table.rows[3].gust->moment));
+  // At M > 0 the modes of (-k, beta) are the conjugate fields of those of (k, -beta): sigma and
+  // gamma change sign, and each mode's order is that of sigma at the row's own phase angle.
+  const Cascade compressible = reference_cascade(0.7);
+  const auto rows =
+      indicial::coefficient_table(compressible, {1.1, -1.1}, {-6.0, 6.0}, {.gust = true}).rows;
+  const auto& negative = rows[0].acoustic_modes;
+  const auto& positive = rows[3].acoustic_modes;
+  REQUIRE(negative.size() == positive.size());
+  REQUIRE(negative.size() >= 2);
+  for (std::size_t i = 0; i < negative.size(); ++i) {
+    const RadiatedMode& mode = negative[i];
+    const RadiatedMode& image = positive[positive.size() - 1 - i];
+    CHECK(mode.circumferential_wavenumber ==
+          Approx((1.1 + 2.0 * kPi * mode.order) / compressible.pitch_chord_ratio));
+    CHECK(mode.circumferential_wavenumber == -image.circumferential_wavenumber);
+    CHECK(mode.upstream_wavenumber == -image.upstream_wavenumber);
+    CHECK(mode.upstream.gust == std::conj(image.upstream.gust));
+    CHECK(mode.downstream.pitch == std::conj(image.downstream.pitch));
+  }
 }
 
 TEST_CASE("the compressible gust at M -> 0 is the incompressible gust", "[gust]") {
