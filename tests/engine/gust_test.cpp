@@ -168,7 +168,7 @@ TEST_CASE("asking for the gust leaves the motion coefficients unchanged", "[gust
   }
 }
 
-TEST_CASE("no acoustic mode propagates at M = 0; the plane wave does at IBPA 0", "[gust]") {
+TEST_CASE("no acoustic mode propagates at M = 0, the plane wave does at IBPA 0", "[gust]") {
   CHECK(gust_row(reference_cascade(0.0), 0.0, 5.0).acoustic_modes.empty());
   const Cascade cascade = reference_cascade(0.5);
   CHECK(gust_row(cascade, kPi, 0.5).acoustic_modes.empty());  // below every cut-on
