@@ -34,7 +34,8 @@ Cascade reference_cascade(double mach) {
 }
 
 indicial::CoefficientRow gust_row(const Cascade& cascade, double ibpa, double k) {
-  return indicial::coefficient_table(cascade, {ibpa}, {k}, {.gust = true}).rows.front();
+  return indicial::coefficient_table(cascade, {ibpa}, {k}, {.terms = {}, .gust = true})
+      .rows.front();
 }
 
 double relative_difference(const GustCoefficients& x, const GustCoefficients& y) {
@@ -114,14 +115,16 @@ TEST_CASE("the gust coefficients are mirror symmetric: C_w(xi, beta) = C_w(-xi, 
 
 TEST_CASE("negative k gives the conjugate gust at the opposite phase angle", "[gust]") {
   const Cascade cascade = reference_cascade(0.0);
-  const auto table = indicial::coefficient_table(cascade, {1.1, -1.1}, {-0.8, 0.8}, {.gust = true});
+  const auto table =
+      indicial::coefficient_table(cascade, {1.1, -1.1}, {-0.8, 0.8}, {.terms = {}, .gust = true});
   CHECK(table.rows[0].gust->lift == std::conj(table.rows[3].gust->lift));
   CHECK(table.rows[0].gust->moment == std::conj(table.rows[3].gust->moment));
   // At M > 0 the modes of (-k, beta) are the conjugate fields of those of (k, -beta): sigma and
   // gamma change sign, and each mode's order is that of sigma at the row's own phase angle.
   const Cascade compressible = reference_cascade(0.7);
-  const auto rows =
-      indicial::coefficient_table(compressible, {1.1, -1.1}, {-6.0, 6.0}, {.gust = true}).rows;
+  const auto rows = indicial::coefficient_table(compressible, {1.1, -1.1}, {-6.0, 6.0},
+                                                {.terms = {}, .gust = true})
+                        .rows;
   const auto& negative = rows[0].acoustic_modes;
   const auto& positive = rows[3].acoustic_modes;
   REQUIRE(negative.size() == positive.size());
@@ -155,7 +158,7 @@ TEST_CASE("asking for the gust leaves the motion coefficients unchanged", "[gust
     const Cascade cascade = reference_cascade(mach);
     const auto plain = indicial::coefficient_table(cascade, {0.0, kPi}, {-1.0, 0.5});
     const auto with_gust =
-        indicial::coefficient_table(cascade, {0.0, kPi}, {-1.0, 0.5}, {.gust = true});
+        indicial::coefficient_table(cascade, {0.0, kPi}, {-1.0, 0.5}, {.terms = {}, .gust = true});
     REQUIRE(plain.rows.size() == with_gust.rows.size());
     for (std::size_t i = 0; i < plain.rows.size(); ++i) {
       CHECK(!plain.rows[i].gust);
