@@ -94,8 +94,7 @@ class PossioAerofoil {
   // H1(z) - 2j/(pi z), z > 0 (the series of Y1 for small z avoids the cancellation).
   static Complex hankel_regular(double z) {
     if (z >= 0.5) {
-      return Complex(std::cyl_bessel_j(1.0, z), -std::cyl_neumann(1.0, z)) -
-             2.0 * kJ / (kPi * z);
+      return Complex(std::cyl_bessel_j(1.0, z), -std::cyl_neumann(1.0, z)) - 2.0 * kJ / (kPi * z);
     }
     // Y1 + 2/(pi z) = (2/pi) ln(z/2) J1 - (1/pi) sum (psi(m+1) + psi(m+2)) (-z^2/4)^m (z/2)
     //                 / (m! (m+1)!)
@@ -198,9 +197,9 @@ class PossioAerofoil {
         -2.0 * kJ * std::sin(0.5 * k_ * x0) * std::exp(-0.5 * kJ * k_ * x0) / x0;
     const Complex regular =
         -kJ * mach_ * k_ / (4.0 * beta_) * shift * (constant_ + integral_of_regular(x0));
-    return regular + beta_ / (2.0 * kPi) *
-                         (-difference_quotient - shift +
-                          (shift - 1.0) * kJ * a_ * std::log(std::abs(x0)));
+    return regular +
+           beta_ / (2.0 * kPi) *
+               (-difference_quotient - shift + (shift - 1.0) * kJ * a_ * std::log(std::abs(x0)));
   }
 
   // int_0^pi ln|x - xi| cos(m phi) dphi at x = (1 - cos theta)/2 (Glauert).
@@ -223,12 +222,12 @@ class PossioAerofoil {
       upwash(i, 1) = x;
       const Complex log_factor = kJ * k_ / (2.0 * kPi * beta_);
       // Cauchy: -(beta/2 pi) int psi_n sin(phi)/(cos phi - cos theta) dphi.
-      system(i, 0) = -0.5 * beta_ + log_factor * 0.5 * (log_integral(0, theta) +
-                                                        log_integral(1, theta));
+      system(i, 0) =
+          -0.5 * beta_ + log_factor * 0.5 * (log_integral(0, theta) + log_integral(1, theta));
       for (int m = 1; m < n; ++m) {
-        system(i, m) = 0.5 * beta_ * std::cos(m * theta) +
-                       log_factor * 0.25 * (log_integral(m - 1, theta) -
-                                            log_integral(m + 1, theta));
+        system(i, m) =
+            0.5 * beta_ * std::cos(m * theta) +
+            log_factor * 0.25 * (log_integral(m - 1, theta) - log_integral(m + 1, theta));
       }
       // K_r on [0, theta] and [theta, pi], phi = theta -+ width s^2.
       for (double side : {-1.0, 1.0}) {
