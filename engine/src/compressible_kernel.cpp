@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <sstream>
 
 #include "indicial/acoustic_modes.h"
@@ -177,7 +178,7 @@ CompressibleKernel::Complex CompressibleKernel::steady_others(double x0) const {
   return -b_ / (2.0 * kPi) * steady_.others(x0);
 }
 
-CompressibleKernel::Complex CompressibleKernel::sum(const std::vector<Node>& nodes, double x0,
+CompressibleKernel::Complex CompressibleKernel::sum(std::span<const Node> nodes, double x0,
                                                     bool unsteady_minus_steady,
                                                     bool ordered) const {
   Complex total(0.0);
@@ -221,49 +222,72 @@ Eigen::MatrixXcd CompressibleKernel::remainder_matrix(const std::vector<double>&
                                                       const std::vector<double>& source) const {
   // exp(-j a xi) stays far from overflow while |Im a| <= kSeparable on the unit chord.
   constexpr double kSeparable = 300.0;
+  auto rate = [](const Node& n) {
+    return std::max({std::abs(n.down_wavenumber.imag()), std::abs(n.up_wavenumber.imag()),
+                     std::abs(n.steady_down_wavenumber.imag()),
+                     std::abs(n.steady_up_wavenumber.imag())});
+  };
+  // The nodes of moderate decay rate: the direct ones and the first of each tail (ordered by
+  // growing rate); the others are summed per pair.
+  std::vector<const Node*> separable;
+  std::vector<Node> per_pair;
+  for (const Node& n : direct_) {
+    if (rate(n) > kSeparable) {
+      per_pair.push_back(n);
+    } else {
+      separable.push_back(&n);
+    }
+  }
+  std::span<const Node> tails[2];
+  for (int side = 0; side < 2; ++side) {
+    std::size_t first = 0;
+    while (first < tails_[side].size() && rate(tails_[side][first]) <= kSeparable) {
+      separable.push_back(&tails_[side][first++]);
+    }
+    tails[side] = std::span<const Node>(tails_[side]).subspan(first);
+  }
+
+  // sum_n w_n [A_n exp(j a_n (x_a - xi_b)) - A0_n exp(j a0_n (x_a - xi_b))] on each side as
+  // one matrix product: the field factors w A exp(j a x_a) times the source factors exp(-j a xi_b).
   const Eigen::Index rows = static_cast<Eigen::Index>(field.size());
   const Eigen::Index columns = static_cast<Eigen::Index>(source.size());
-  Eigen::MatrixXcd sums = Eigen::MatrixXcd::Zero(rows, columns);
-  std::vector<Node> per_pair;
+  const Eigen::Index count = static_cast<Eigen::Index>(separable.size());
   auto exponentials = [](Complex a, const std::vector<double>& points, double sign) {
     Eigen::VectorXcd e(static_cast<Eigen::Index>(points.size()));
     for (std::size_t i = 0; i < points.size(); ++i) e(i) = std::exp(sign * kI * a * points[i]);
     return e;
   };
-  for (const Node& n : direct_) {
-    const double rate = std::max(
-        {std::abs(n.down_wavenumber.imag()), std::abs(n.up_wavenumber.imag()),
-         std::abs(n.steady_down_wavenumber.imag()), std::abs(n.steady_up_wavenumber.imag())});
-    if (rate > kSeparable) {
-      per_pair.push_back(n);
-      continue;
+  // In blocks of nodes, so that the factors stay small (no fresh pages per call).
+  constexpr Eigen::Index kBlock = 16;
+  Eigen::MatrixXcd down = Eigen::MatrixXcd::Zero(rows, columns);
+  Eigen::MatrixXcd up = Eigen::MatrixXcd::Zero(rows, columns);
+  Eigen::MatrixXcd down_field(rows, 2 * kBlock), down_source(columns, 2 * kBlock);
+  Eigen::MatrixXcd up_field(rows, 2 * kBlock), up_source(columns, 2 * kBlock);
+  for (Eigen::Index begin = 0; begin < count; begin += kBlock) {
+    const Eigen::Index size = std::min(kBlock, count - begin);
+    for (Eigen::Index i = 0; i < size; ++i) {
+      const Node& n = *separable[static_cast<std::size_t>(begin + i)];
+      down_field.col(i) = n.weight * n.down_amplitude * exponentials(n.down_wavenumber, field, 1.0);
+      down_field.col(size + i) =
+          -n.weight * n.steady_down_amplitude * exponentials(n.steady_down_wavenumber, field, 1.0);
+      down_source.col(i) = exponentials(n.down_wavenumber, source, -1.0);
+      down_source.col(size + i) = exponentials(n.steady_down_wavenumber, source, -1.0);
+      up_field.col(i) = n.weight * n.up_amplitude * exponentials(n.up_wavenumber, field, 1.0);
+      up_field.col(size + i) =
+          -n.weight * n.steady_up_amplitude * exponentials(n.steady_up_wavenumber, field, 1.0);
+      up_source.col(i) = exponentials(n.up_wavenumber, source, -1.0);
+      up_source.col(size + i) = exponentials(n.steady_up_wavenumber, source, -1.0);
     }
-    const Eigen::VectorXcd down = n.down_amplitude * exponentials(n.down_wavenumber, field, 1.0);
-    const Eigen::VectorXcd down_source = exponentials(n.down_wavenumber, source, -1.0);
-    const Eigen::VectorXcd up = n.up_amplitude * exponentials(n.up_wavenumber, field, 1.0);
-    const Eigen::VectorXcd up_source = exponentials(n.up_wavenumber, source, -1.0);
-    const Eigen::VectorXcd steady_down =
-        n.steady_down_amplitude * exponentials(n.steady_down_wavenumber, field, 1.0);
-    const Eigen::VectorXcd steady_down_source =
-        exponentials(n.steady_down_wavenumber, source, -1.0);
-    const Eigen::VectorXcd steady_up =
-        n.steady_up_amplitude * exponentials(n.steady_up_wavenumber, field, 1.0);
-    const Eigen::VectorXcd steady_up_source = exponentials(n.steady_up_wavenumber, source, -1.0);
-    for (Eigen::Index j = 0; j < columns; ++j) {
-      for (Eigen::Index a = 0; a < rows; ++a) {
-        const Complex term = field[a] > source[j]
-                                 ? down(a) * down_source(j) - steady_down(a) * steady_down_source(j)
-                                 : up(a) * up_source(j) - steady_up(a) * steady_up_source(j);
-        sums(a, j) += n.weight * term;
-      }
-    }
+    down.noalias() += down_field.leftCols(2 * size) * down_source.leftCols(2 * size).transpose();
+    up.noalias() += up_field.leftCols(2 * size) * up_source.leftCols(2 * size).transpose();
   }
+
   Eigen::MatrixXcd result(rows, columns);
   for (Eigen::Index j = 0; j < columns; ++j) {
     for (Eigen::Index a = 0; a < rows; ++a) {
       const double x0 = field[a] - source[j];
-      const Complex total = sums(a, j) + sum(per_pair, x0, true, false) +
-                            sum(tails_[0], x0, true, true) + sum(tails_[1], x0, true, true);
+      const Complex total = (x0 > 0.0 ? down(a, j) : up(a, j)) + sum(per_pair, x0, true, false) +
+                            sum(tails[0], x0, true, true) + sum(tails[1], x0, true, true);
       result(a, j) = -kI / pitch_ * total + local_terms(x0);
     }
   }

@@ -22,6 +22,7 @@
 
 #include <Eigen/Dense>
 #include <complex>
+#include <span>
 #include <vector>
 
 #include "cascade_kernel.h"
@@ -74,7 +75,7 @@ class CompressibleKernel {
   void add_tail(double start, double direction, double k, double closest, std::vector<Node>& tail);
   // The weighted sum of the terms of `nodes` at x0; `ordered` nodes decay ever faster, so the
   // sum stops at the first negligible one.
-  Complex sum(const std::vector<Node>& nodes, double x0, bool unsteady_minus_steady,
+  Complex sum(std::span<const Node> nodes, double x0, bool unsteady_minus_steady,
               bool ordered) const;
 
   double mach_, cos_, sin_, pitch_, b_, b2_axial_;
