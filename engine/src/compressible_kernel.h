@@ -42,8 +42,8 @@ class CompressibleKernel {
   Complex steady_others(double x0) const;
   // The remainder of the split above at x0 != 0.
   Complex remainder(double x0) const;
-  // remainder(x_a - xi_b) for all pairs; the modes of moderate decay rate are summed as
-  // products exp(j a x_a) exp(-j a xi_b) (no exponential per pair).
+  // remainder(x_a - xi_b) for all pairs; the modes and tail nodes of moderate decay rate are
+  // summed as one matrix product of exp(j a x_a) and exp(-j a xi_b) (no exponential per pair).
   Eigen::MatrixXcd remainder_matrix(const std::vector<double>& field,
                                     const std::vector<double>& source) const;
   // The sum -(j/s) sum_r T_r(x0) over the modes and tails (tests compare it with the split).
