@@ -21,6 +21,7 @@
 #include "forces_request.h"
 #include "html_page.h"
 #include "ids.h"
+#include "job_document.h"
 #include "job_request.h"
 #include "mode_plots.h"
 #include "plots.h"
@@ -28,6 +29,7 @@
 #include "result_tables.h"
 #include "stability_report.h"
 #include "stability_request.h"
+#include "sweep_job.h"
 #include "utc_time.h"
 
 namespace indicial::service {
@@ -143,34 +145,12 @@ HttpResponse list_page(const HttpRequest& request,
   }
 }
 
-Json optional_text(const std::optional<std::string>& text) {
-  return text ? Json(*text) : Json(nullptr);
-}
+// "job" or "sweep", as problem details name a job of the kind.
+std::string kind_noun(JobKind kind) { return kind == JobKind::kSweep ? "sweep" : "job"; }
 
-// Seconds until a running march is expected to end, never negative; null when not estimated.
-Json eta_seconds(const Job& job) {
-  if (!job.expected_finish) return nullptr;
-  const double now = unix_seconds(std::chrono::system_clock::now());
-  return std::max(0.0, std::round((*job.expected_finish - now) * 10.0) / 10.0);
-}
-
-// The job resource (GET /v1/jobs/{id}).
-Json job_document(const Job& job) {
-  const std::string self = "/v1/jobs/" + job.id;
-  return {{"id", job.id},
-          {"status", to_string(job.status)},
-          {"progress", job.progress},
-          {"phase", job.phase ? Json(to_string(*job.phase)) : Json(nullptr)},
-          {"eta_seconds", eta_seconds(job)},
-          {"created", job.created},
-          {"started", optional_text(job.started)},
-          {"finished", optional_text(job.finished)},
-          {"error", optional_text(job.error)},
-          {"links", {{"self", self}, {"result", self + "/result"}, {"plot", self + "/plot.svg"}}}};
-}
-
-bool is_unfinished(JobStatus status) {
-  return status == JobStatus::kQueued || status == JobStatus::kRunning;
+std::string capitalised(std::string word) {
+  if (!word.empty()) word[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(word[0])));
+  return word;
 }
 
 // A fit as listed: its identity, geometry and settings without the fitted terms.
@@ -295,7 +275,13 @@ Application::Application(AppOptions options, const SchemaValidator& schemas, Job
                                                          const JobProgress& progress) {
     return without_internal_text(options_.runner.log, [&] { return march(request, progress); });
   };
-  runner_ = std::make_unique<JobRunner>(*store_, std::move(guarded), options_.runner);
+  JobKindFunction sweep = [this](const Job& job, const JobProgress& progress) {
+    return without_internal_text(options_.runner.log, [&] {
+      return run_sweep_job(job, *store_, options_.limits, progress);
+    });
+  };
+  runner_ =
+      std::make_unique<JobRunner>(*store_, std::move(guarded), options_.runner, std::move(sweep));
   if (options_.tokens) {
     const std::size_t total_computations =
         options_.max_running_computations + options_.max_waiting_computations;
@@ -488,6 +474,7 @@ void Application::add_routes() {
         [this](const HttpRequest& request) { return get_job_result(request); });
   route("GET", "/v1/jobs/{id}/plot.svg",
         [this](const HttpRequest& request) { return get_job_plot(request); });
+  add_sweep_routes(route);
   route("GET", "/v1/health", [this](const HttpRequest&) { return health(); });
   route("GET", "/v1/limits", [this, &limits](const HttpRequest&) {
     return json_response(
@@ -552,6 +539,11 @@ HttpResponse Application::get_fit_plot(const HttpRequest& request) const {
 
 HttpResponse Application::submit_job(const HttpRequest& request, const Json& document) {
   check_job_request(document, options_.limits, store_.get());
+  return queue_job(request, document, JobKind::kMarch, job_document);
+}
+
+HttpResponse Application::queue_job(const HttpRequest& request, const Json& document, JobKind kind,
+                                    const JobResource& resource) {
   const std::string& caller = request.caller.name;
   std::optional<Job> job;
   {
@@ -566,7 +558,7 @@ HttpResponse Application::submit_job(const HttpRequest& request, const Json& doc
     }
     if (store_->count_jobs_with_status(JobStatus::kQueued) < options_.limits.max_queued_jobs) {
       job = store_->create_job(new_job_id(), document.dump(),
-                               caller.empty() ? std::nullopt : std::optional(caller));
+                               caller.empty() ? std::nullopt : std::optional(caller), kind);
     }
   }
   if (!job) {
@@ -576,28 +568,38 @@ HttpResponse Application::submit_job(const HttpRequest& request, const Json& doc
                        "Retry-After", std::to_string(options_.retry_after_s));
   }
   runner_->notify();
-  HttpResponse response = json_response(202, job_document(*job));
-  return with_header(std::move(response), "Location", "/v1/jobs/" + job->id);
+  const Json document_of_job = resource(*job);
+  HttpResponse response = json_response(202, document_of_job);
+  return with_header(std::move(response), "Location",
+                     document_of_job.at("links").at("self").get<std::string>());
 }
 
 HttpResponse Application::list_jobs(const HttpRequest& request) const {
-  return list_page<Job>(
-      request,
-      [&](const PageRequest& page) { return visible_jobs(request, page.cursor, page.limit); },
-      [](const Job& job) -> std::optional<Json> { return job_document(job); });
+  return list_jobs_of_kind(request, JobKind::kMarch, job_document);
 }
 
-std::optional<Job> Application::visible_job(const HttpRequest& request,
-                                            const std::string& id) const {
+HttpResponse Application::list_jobs_of_kind(const HttpRequest& request, JobKind kind,
+                                            const JobResource& resource) const {
+  return list_page<Job>(
+      request,
+      [&](const PageRequest& page) { return visible_jobs(request, page.cursor, page.limit, kind); },
+      [&](const Job& job) -> std::optional<Json> { return resource(job); });
+}
+
+std::optional<Job> Application::visible_job(const HttpRequest& request, const std::string& id,
+                                            JobKind kind) const {
   std::optional<Job> job = store_->get_job(id);
+  if (job && job->kind != kind) return std::nullopt;
   if (job && !request.caller.admin && job->owner != request.caller.name) return std::nullopt;
   return job;
 }
 
 Page<Job> Application::visible_jobs(const HttpRequest& request,
-                                    const std::optional<std::string>& cursor, int limit) const {
-  return store_->list_jobs(
-      cursor, limit, request.caller.admin ? std::nullopt : std::optional(request.caller.name));
+                                    const std::optional<std::string>& cursor, int limit,
+                                    JobKind kind) const {
+  return store_->list_jobs(cursor, limit,
+                           request.caller.admin ? std::nullopt : std::optional(request.caller.name),
+                           kind);
 }
 
 HttpResponse Application::get_job(const HttpRequest& request) const {
@@ -611,16 +613,21 @@ HttpResponse Application::get_job(const HttpRequest& request) const {
   return response;
 }
 
-Application::FinishedResult Application::finished_result(const HttpRequest& request) const {
+Application::FinishedResult Application::finished_result(const HttpRequest& request,
+                                                         JobKind kind) const {
   const std::string job_id = request.path_param("id");
-  const std::optional<Job> job = visible_job(request, job_id);
-  if (!job) return {std::nullopt, std::nullopt, not_found("job " + job_id)};
+  const std::string noun = kind_noun(kind);
+  const std::optional<Job> job = visible_job(request, job_id, kind);
+  if (!job) return {std::nullopt, std::nullopt, not_found(noun + " " + job_id)};
   std::optional<JobResult> result =
       job->status == JobStatus::kSucceeded ? store_->get_result(job_id) : std::nullopt;
   if (result) return {job, std::move(result), {}};
-  std::string detail = "Job " + job_id + " is " + std::string(to_string(job->status));
+  std::string detail =
+      capitalised(noun) + " " + job_id + " is " + std::string(to_string(job->status));
   detail += job->error ? " (" + *job->error + ")." : ".";
-  if (is_unfinished(job->status)) detail += " Poll the job and try again once it has succeeded.";
+  if (is_unfinished(job->status)) {
+    detail += " Poll the " + noun + " and try again once it has succeeded.";
+  }
   HttpResponse problem = problem_response(409, detail);
   if (is_unfinished(job->status)) {
     problem.headers.emplace("Retry-After", std::to_string(options_.retry_after_s));
@@ -684,17 +691,33 @@ std::string Application::cached_job_plot(const Job& job, const JobResult& result
 }
 
 HttpResponse Application::cancel_job(const HttpRequest& request) {
+  return cancel_job_of_kind(request, JobKind::kMarch, job_document);
+}
+
+HttpResponse Application::cancel_job_of_kind(const HttpRequest& request, JobKind kind,
+                                             const JobResource& resource) {
   const std::string id = request.path_param("id");
-  if (!visible_job(request, id)) return not_found("job " + id);
+  const std::string noun = kind_noun(kind);
+  if (!visible_job(request, id, kind)) return not_found(noun + " " + id);
   const JobTransition transition = store_->cancel_job(id);
-  if (!transition.job) return not_found("job " + id);
+  if (!transition.job) return not_found(noun + " " + id);
   if (!transition.changed) {
-    return problem_response(409, "Job " + id + " is " +
+    return problem_response(409, capitalised(noun) + " " + id + " is " +
                                      std::string(to_string(transition.job->status)) +
-                                     "; only queued or running jobs can be cancelled.");
+                                     "; only queued or running " + noun + "s can be cancelled.");
   }
   runner_->cancel(id);
-  return json_response(200, job_document(*transition.job));
+  return json_response(200, resource(*transition.job));
+}
+
+HttpResponse Application::json_result(const HttpRequest& request, JobKind kind) const {
+  FinishedResult finished = finished_result(request, kind);
+  if (!finished.result) return finished.problem;
+  return conditional(request, finished.result->etag, [&] {
+    HttpResponse representation;
+    representation.body = std::move(finished.result->body);
+    return representation;
+  });
 }
 
 // --- operations -----------------------------------------------------------------------------

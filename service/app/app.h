@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -125,6 +126,25 @@ class Application {
   // The stored plot.svg of the job's result, else rendered now and kept with the result.
   std::string cached_job_plot(const Job& job, const JobResult& result) const;
   HttpResponse cancel_job(const HttpRequest& request);
+
+  // The pieces jobs and sweeps share; `resource` is the document of a job of the kind.
+  using JobResource = std::function<nlohmann::json(const Job&)>;
+  // 202 with the queued job and its Location, or 429 when the queue or the caller's share of it
+  // is full.
+  HttpResponse queue_job(const HttpRequest& request, const nlohmann::json& document, JobKind kind,
+                         const JobResource& resource);
+  HttpResponse list_jobs_of_kind(const HttpRequest& request, JobKind kind,
+                                 const JobResource& resource) const;
+  HttpResponse cancel_job_of_kind(const HttpRequest& request, JobKind kind,
+                                  const JobResource& resource);
+  // The stored JSON result of a succeeded job of `kind`, with its ETag (304 on a match).
+  HttpResponse json_result(const HttpRequest& request, JobKind kind) const;
+  // The sweep routes (sweep_routes.cpp): POST and GET /v1/sweeps, GET and DELETE
+  // /v1/sweeps/{id}, GET /v1/sweeps/{id}/result; `route` adds a route answering request errors.
+  void add_sweep_routes(
+      const std::function<void(const std::string&, const std::string&, HttpHandler)>& route);
+  // The sweep resource; its statistics so far are reduced only when `with_statistics`.
+  nlohmann::json sweep_document(const Job& job, bool with_statistics) const;
   // The HTML pages (report_routes.cpp): GET /, /v1/jobs/{id}/report.html,
   // /v1/fits/{id}/report.html.
   HttpResponse index_page(const HttpRequest& request) const;
@@ -133,15 +153,16 @@ class Application {
   HttpResponse health() const;
   HttpResponse metrics();
 
-  // The job `id` if the caller of `request` may see it: its owner or an admin.
-  std::optional<Job> visible_job(const HttpRequest& request, const std::string& id) const;
-  // The jobs the caller of `request` may see, newest first.
+  // The job `id` of `kind` if the caller of `request` may see it: its owner or an admin.
+  std::optional<Job> visible_job(const HttpRequest& request, const std::string& id,
+                                 JobKind kind = JobKind::kMarch) const;
+  // The jobs of `kind` the caller of `request` may see, newest first.
   Page<Job> visible_jobs(const HttpRequest& request, const std::optional<std::string>& cursor,
-                         int limit) const;
-  // The stored result of a succeeded job the caller may see, or the 404/409 problem to answer
-  // instead.
+                         int limit, JobKind kind = JobKind::kMarch) const;
+  // The stored result of a succeeded job of `kind` the caller may see, or the 404/409 problem to
+  // answer instead.
   struct FinishedResult;
-  FinishedResult finished_result(const HttpRequest& request) const;
+  FinishedResult finished_result(const HttpRequest& request, JobKind kind = JobKind::kMarch) const;
 
   AppOptions options_;
   const SchemaValidator& schemas_;

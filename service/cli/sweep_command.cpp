@@ -12,6 +12,7 @@
 
 #include "command_flags.h"
 #include "json_reader.h"
+#include "json_text.h"
 #include "mistuning_sweep_request.h"
 #include "service_limits.h"
 #include "store.h"
@@ -57,7 +58,7 @@ void write_atomically(const fs::path& path, const std::string& text) {
 }
 
 void emit(const nlohmann::json& document, const std::optional<std::string>& out) {
-  const std::string text = document.dump() + "\n";
+  const std::string text = json_text(document) + "\n";
   if (out) {
     write_atomically(*out, text);
   } else {

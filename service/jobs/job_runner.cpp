@@ -23,8 +23,9 @@ bool JobRunnerOptions::is_valid(std::string* error) const {
   return true;
 }
 
-JobRunner::JobRunner(Store& store, JobFunction march, JobRunnerOptions options)
-    : store_(store), march_(std::move(march)), options_(options) {
+JobRunner::JobRunner(Store& store, JobFunction march, JobRunnerOptions options,
+                     JobKindFunction sweep)
+    : store_(store), march_(std::move(march)), sweep_(std::move(sweep)), options_(options) {
   std::string error;
   if (!options_.is_valid(&error)) throw std::invalid_argument("job runner options: " + error);
 }
@@ -133,8 +134,12 @@ std::optional<JobRunner::Outcome> JobRunner::march(const Job& job) {
   std::optional<Outcome> outcome;
   try {
     const JobProgress progress = progress_reporter(job.id, *claim);
+    if (job.kind == JobKind::kSweep && !sweep_) {
+      throw std::runtime_error("this service runs no sweeps");
+    }
     const std::optional<nlohmann::json> result =
-        march_(nlohmann::json::parse(job.request), progress);
+        job.kind == JobKind::kSweep ? sweep_(job, progress)
+                                    : march_(nlohmann::json::parse(job.request), progress);
     if (result && progress(JobPhase::kStoring, 1.0)) {
       outcome = Outcome{job.id, true, json_text(*result)};
     }

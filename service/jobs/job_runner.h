@@ -56,10 +56,17 @@ struct JobRunnerOptions {
 using JobFunction = std::function<std::optional<nlohmann::json>(const nlohmann::json& request,
                                                                 const JobProgress& progress)>;
 
+// Runs one job of a kind other than a march (a sweep), which needs the job itself: its id names
+// the state it keeps in the store. Returns nullopt when `progress` returned false (cancelled).
+using JobKindFunction =
+    std::function<std::optional<nlohmann::json>(const Job& job, const JobProgress& progress)>;
+
 class JobRunner {
  public:
   // Throws std::invalid_argument if `options` are not valid. `store` must outlive the runner.
-  JobRunner(Store& store, JobFunction march, JobRunnerOptions options = {});
+  // Marches are run by `march`, sweeps by `sweep`; a claimed sweep fails when `sweep` is empty.
+  JobRunner(Store& store, JobFunction march, JobRunnerOptions options = {},
+            JobKindFunction sweep = {});
   ~JobRunner();  // stops the runner
   JobRunner(const JobRunner&) = delete;
   JobRunner& operator=(const JobRunner&) = delete;
@@ -109,6 +116,7 @@ class JobRunner {
 
   Store& store_;
   JobFunction march_;
+  JobKindFunction sweep_;
   JobRunnerOptions options_;
 
   mutable std::mutex mutex_;

@@ -19,12 +19,13 @@ constexpr char kJobList = 'j';
 
 constexpr std::array<std::string_view, 5> kStatusNames = {"queued", "running", "succeeded",
                                                           "failed", "cancelled"};
+constexpr std::array<std::string_view, 2> kKindNames = {"march", "sweep"};
 constexpr std::array<std::string_view, 4> kPhaseNames = {"fitting", "marching", "checking",
                                                          "storing"};
 
 const std::string kJobColumns =
     "id, status, progress, request, created, started, finished, error, attempts, seq, owner, "
-    "phase, expected_finish";
+    "phase, expected_finish, kind";
 const std::string kReturningJob = " RETURNING " + kJobColumns;
 constexpr int kSeqColumn = 9;
 
@@ -47,7 +48,8 @@ Job read_job(const sqlite::Query& query) {
              static_cast<int>(query.integer(8)),
              query.optional_text(10),
              stored_phase(query.optional_text(11)),
-             query.optional_real(12)};
+             query.optional_real(12),
+             query.text(13) == kKindNames[1] ? JobKind::kSweep : JobKind::kMarch};
 }
 
 std::optional<Job> first_job(sqlite::Query& query) {
@@ -80,6 +82,8 @@ std::optional<JobStatus> parse_job_status(std::string_view text) {
   return std::nullopt;
 }
 
+std::string_view to_string(JobKind kind) { return kKindNames[static_cast<std::size_t>(kind)]; }
+
 std::string_view to_string(JobPhase phase) { return kPhaseNames[static_cast<std::size_t>(phase)]; }
 
 std::optional<JobPhase> parse_job_phase(std::string_view text) {
@@ -90,14 +94,16 @@ std::optional<JobPhase> parse_job_phase(std::string_view text) {
 }
 
 Job Store::create_job(const std::string& id, const std::string& request,
-                      const std::optional<std::string>& owner) {
+                      const std::optional<std::string>& owner, JobKind kind) {
   static const std::string sql =
-      "INSERT INTO jobs (id, status, progress, request, created, attempts, seq, owner) "
-      "VALUES (?1, 'queued', 0, ?2, ?3, 0, (SELECT COALESCE(MAX(seq), 0) + 1 FROM jobs), ?4)" +
+      "INSERT INTO jobs (id, status, progress, request, created, attempts, seq, owner, kind) "
+      "VALUES (?1, 'queued', 0, ?2, ?3, 0, (SELECT COALESCE(MAX(seq), 0) + 1 FROM jobs), ?4, "
+      "?5)" +
       kReturningJob;
   return in_write_transaction(*pool_, writable_, [&](sqlite::Connection& connection) {
     sqlite::Query insert = connection.query(sql);
     insert.bind_text(1, id).bind_text(2, request).bind_text(3, utc_now());
+    insert.bind_text(5, to_string(kind));
     if (owner) insert.bind_text(4, *owner);
     return *first_job(insert);
   });
@@ -109,15 +115,16 @@ std::optional<Job> Store::get_job(const std::string& id) const {
 }
 
 Page<Job> Store::list_jobs(const std::optional<std::string>& cursor, int limit,
-                           const std::optional<std::string>& owner) const {
-  static const std::string sql = "SELECT " + kJobColumns +
-                                 " FROM jobs WHERE seq < ?1 AND (?3 IS NULL OR owner = ?3) "
-                                 "ORDER BY seq DESC LIMIT ?2";
+                           const std::optional<std::string>& owner, JobKind kind) const {
+  static const std::string sql =
+      "SELECT " + kJobColumns +
+      " FROM jobs WHERE seq < ?1 AND (?3 IS NULL OR owner = ?3) AND kind = ?4 "
+      "ORDER BY seq DESC LIMIT ?2";
   detail::require_positive_limit(limit);
   const std::int64_t before = detail::decode_cursor(kJobList, cursor);
   sqlite::ConnectionPool::Lease connection = pool_->acquire();
   sqlite::Query query = connection->query(sql);
-  query.bind_integer(1, before).bind_integer(2, limit + 1);
+  query.bind_integer(1, before).bind_integer(2, limit + 1).bind_text(4, to_string(kind));
   if (owner) query.bind_text(3, *owner);
   return detail::read_page<Job>(query, limit, kSeqColumn, kJobList, read_job);
 }

@@ -19,6 +19,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "job_phase.h"
@@ -116,6 +117,12 @@ struct FitLookup {
 
 enum class JobStatus { kQueued, kRunning, kSucceeded, kFailed, kCancelled };
 
+// What a job computes: a march of a rotor (POST /v1/jobs) or a mistuning sweep (POST
+// /v1/sweeps). Both kinds share the queue, its limits, the runner and recovery.
+enum class JobKind { kMarch, kSweep };
+
+std::string_view to_string(JobKind kind);  // "march", "sweep"
+
 std::string_view to_string(JobStatus status);  // "queued", "running", ...
 std::optional<JobStatus> parse_job_status(std::string_view text);
 
@@ -133,6 +140,7 @@ struct Job {
   std::optional<JobPhase> phase = {};     // while running: what it is doing
   // While marching: when the march is expected to end, in seconds since the Unix epoch.
   std::optional<double> expected_finish = {};
+  JobKind kind = JobKind::kMarch;
 };
 
 struct JobResult {
@@ -181,13 +189,15 @@ class Store {
   Page<FitSummary> list_fits(const std::optional<std::string>& cursor, int limit) const;
 
   // Jobs. Lists are newest first; `limit` must be positive.
-  // A queued job, owned by `owner` when given.
+  // A queued job of `kind`, owned by `owner` when given.
   Job create_job(const std::string& id, const std::string& request,
-                 const std::optional<std::string>& owner = std::nullopt);
+                 const std::optional<std::string>& owner = std::nullopt,
+                 JobKind kind = JobKind::kMarch);
   std::optional<Job> get_job(const std::string& id) const;
-  // Every job, or when `owner` is given only the jobs it owns.
+  // Every job of `kind`, or when `owner` is given only the ones it owns.
   Page<Job> list_jobs(const std::optional<std::string>& cursor, int limit,
-                      const std::optional<std::string>& owner = std::nullopt) const;
+                      const std::optional<std::string>& owner = std::nullopt,
+                      JobKind kind = JobKind::kMarch) const;
   // Jobs in `status`, of every owner or only of `owner` when given.
   std::int64_t count_jobs_with_status(JobStatus status,
                                       const std::optional<std::string>& owner = std::nullopt) const;
@@ -210,6 +220,19 @@ class Store {
   // back to queued when attempts < max_attempts, else fail as "interrupted N times by a service
   // restart".
   RecoveryCounts recover_after_restart(int max_attempts);
+
+  // The samples of a sweep job (sweep_store.cpp), kept across restarts and cancellation.
+  // The sweep's reference (the tuned rotor and the warnings, JSON text), written once per claim,
+  // only while the job is running; false otherwise.
+  bool store_sweep_reference(const std::string& job_id, const std::string& reference);
+  std::optional<std::string> sweep_reference(const std::string& job_id) const;
+  // Sample records (index, JSON text) in one transaction, while the job is running or once it is
+  // cancelled; false otherwise. A record already stored is kept.
+  bool store_sweep_samples(const std::string& job_id,
+                           const std::vector<std::pair<int, std::string>>& records);
+  // The stored records of a sweep job by index, ascending.
+  std::vector<std::pair<int, std::string>> sweep_samples(const std::string& job_id) const;
+  std::int64_t count_sweep_samples(const std::string& job_id) const;
 
   // Health.
   bool ping() const;  // SELECT 1 succeeds

@@ -74,6 +74,22 @@ ALTER TABLE jobs ADD COLUMN expected_finish REAL;
 ALTER TABLE jobs ADD COLUMN owner TEXT;
 CREATE INDEX jobs_by_owner ON jobs (owner, seq);
 )sql",
+      // 6: the kind of a job, and the durable state of a sweep: its reference (tuned rotor and
+      // warnings) and the records of the samples done.
+      R"sql(
+ALTER TABLE jobs ADD COLUMN kind TEXT NOT NULL DEFAULT 'march' CHECK (kind IN ('march', 'sweep'));
+CREATE INDEX jobs_by_kind ON jobs (kind, seq);
+CREATE TABLE sweep_references (
+  job_id TEXT PRIMARY KEY REFERENCES jobs (id) ON DELETE CASCADE,
+  reference TEXT NOT NULL
+);
+CREATE TABLE sweep_samples (
+  job_id TEXT NOT NULL REFERENCES jobs (id) ON DELETE CASCADE,
+  sample_index INTEGER NOT NULL CHECK (sample_index >= 0),
+  record TEXT NOT NULL,
+  PRIMARY KEY (job_id, sample_index)
+);
+)sql",
   };
   return migrations;
 }

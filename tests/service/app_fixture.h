@@ -186,14 +186,16 @@ inline HttpResponse call(const Application& app, const std::string& method,
   return app.handle(request);
 }
 
-// Polls GET /v1/jobs/{id} through the application until `done` holds for the job document,
-// waiting generously (a minute) for a slow machine; returns the last document.
+// Polls GET {collection}{id} (a job, or a sweep under "/v1/sweeps/") through the application
+// until `done` holds for its document, waiting generously (a minute) for a slow machine; returns
+// the last document.
 template <class Predicate>
-Json wait_for_job(const Application& app, const std::string& id, Predicate done) {
+Json wait_for_job(const Application& app, const std::string& id, Predicate done,
+                  const std::string& collection = "/v1/jobs/") {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(1);
   Json job;
   do {
-    job = Json::parse(call(app, "GET", "/v1/jobs/" + id).body);
+    job = Json::parse(call(app, "GET", collection + id).body);
     if (done(job)) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   } while (std::chrono::steady_clock::now() < deadline);
@@ -260,6 +262,15 @@ inline Json forced_response_request() {
   Json request = stability_request();
   request["forcing"] = {{"engine_order", 1}, {"lift_amplitude", 50.0}};
   request["frequency"] = {{"from", 80.0}, {"to", 130.0}, {"points", 11}};
+  return request;
+}
+
+// A mistuning sweep of the stability request's rotor: `samples` seeded draws of 2 % frequency
+// mistuning.
+inline Json sweep_request(int samples = 8) {
+  Json request = stability_request();
+  request["distribution"] = {
+      {"seed", 2026}, {"samples", samples}, {"standard_deviation", {{"frequency", 0.02}}}};
   return request;
 }
 

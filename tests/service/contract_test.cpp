@@ -209,6 +209,42 @@ TEST_CASE("every declared response of the service satisfies its OpenAPI schema",
     contract.check("/v1/jobs/{id}", "delete", client.Delete(("/v1/jobs/" + running_id).c_str()));
   }
 
+  SECTION("sweeps") {
+    check_document_route("/v1/sweeps", sweep_request(), 202);
+    Json unknown_fit = sweep_request();
+    unknown_fit["fit_id"] = "0123456789abcdef";
+    contract.check("/v1/sweeps", "post", post("/v1/sweeps", unknown_fit.dump()));
+    const std::string done =
+        Json::parse(get("/v1/sweeps?limit=1")->body)["items"][0]["id"].get<std::string>();
+    wait_for_job(
+        running.app, done, [](const Json& s) { return s["status"] == "succeeded"; }, "/v1/sweeps/");
+    contract.check("/v1/sweeps", "get", get("/v1/sweeps"));
+    contract.check("/v1/sweeps", "get", get("/v1/sweeps?cursor=nope"));
+    contract.check("/v1/sweeps", "get", get("/v1/sweeps?limit=0"));
+    contract.check("/v1/sweeps/{id}", "get", get("/v1/sweeps/" + done));
+    contract.check("/v1/sweeps/{id}", "get", get("/v1/sweeps/none"));
+    const httplib::Result result = get("/v1/sweeps/" + done + "/result");
+    contract.check("/v1/sweeps/{id}/result", "get", result);
+    contract.check("/v1/sweeps/{id}/result", "get",
+                   get("/v1/sweeps/" + done + "/result", result->get_header_value("ETag")));
+    contract.check("/v1/sweeps/{id}/result", "get", get("/v1/sweeps/none/result"));
+    contract.check("/v1/sweeps/{id}", "delete", client.Delete(("/v1/sweeps/" + done).c_str()));
+    contract.check("/v1/sweeps/{id}", "delete", client.Delete("/v1/sweeps/none"));
+
+    // A march holds the one worker: a sweep waits in the queue, which is then full.
+    running.march->hold = true;
+    const std::string march = Json::parse(post("/v1/jobs", job_request().dump())->body)["id"];
+    wait_for_job(running.app, march, [](const Json& j) { return j["status"] == "running"; });
+    const std::string queued = Json::parse(post("/v1/sweeps", sweep_request().dump())->body)["id"];
+    contract.check("/v1/sweeps/{id}", "get", get("/v1/sweeps/" + queued));
+    contract.check("/v1/sweeps/{id}/result", "get", get("/v1/sweeps/" + queued + "/result"));
+    const httplib::Result full = post("/v1/sweeps", sweep_request().dump());
+    CHECK(full->status == 429);
+    contract.check("/v1/sweeps", "post", full);
+    contract.check("/v1/sweeps/{id}", "delete", client.Delete(("/v1/sweeps/" + queued).c_str()));
+    client.Delete(("/v1/jobs/" + march).c_str());
+  }
+
   SECTION("operations") {
     contract.check("/v1/health", "get", get("/v1/health"));
     contract.check("/v1/limits", "get", get("/v1/limits"));
@@ -281,7 +317,7 @@ TEST_CASE("every declared response of the service satisfies its OpenAPI schema",
   static std::set<Exchange> covered;
   covered.insert(contract.covered().begin(), contract.covered().end());
   static int sections = 0;
-  if (++sections == 5) {
+  if (++sections == 6) {
     std::set<Exchange> missing;
     for (const Exchange& exchange : contract.declared()) {
       if (covered.count(exchange) == 0) missing.insert(exchange);

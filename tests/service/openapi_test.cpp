@@ -100,6 +100,11 @@ TEST_CASE("every route of the contract is in the OpenAPI document", "[schema]") 
       {"delete", "/v1/jobs/{id}"},
       {"get", "/v1/jobs/{id}/result"},
       {"get", "/v1/jobs/{id}/plot.svg"},
+      {"post", "/v1/sweeps"},
+      {"get", "/v1/sweeps"},
+      {"get", "/v1/sweeps/{id}"},
+      {"delete", "/v1/sweeps/{id}"},
+      {"get", "/v1/sweeps/{id}/result"},
       {"post", "/v1/stability"},
       {"post", "/v1/flutter"},
       {"post", "/v1/forced-response"},
@@ -131,7 +136,7 @@ TEST_CASE("every operation has a unique operationId and described responses", "[
       CHECK(dereference(r).contains("description"));
     }
   });
-  CHECK(ids.size() == 22);
+  CHECK(ids.size() == 27);
 }
 
 TEST_CASE("every JSON body of an operation is a named schema the validator knows", "[schema]") {
@@ -190,11 +195,12 @@ TEST_CASE("API tokens are an optional bearer scheme, 401 and 403 are declared", 
 
 TEST_CASE("created resources carry Location, fits X-Cache, results ETag and 304", "[schema]") {
   CHECK(has_header(response("post", "/v1/jobs", "202"), "Location"));
+  CHECK(has_header(response("post", "/v1/sweeps", "202"), "Location"));
   CHECK(has_header(response("post", "/v1/fits", "201"), "Location"));
   CHECK(has_header(response("post", "/v1/fits", "201"), "X-Cache"));
   CHECK(has_header(response("post", "/v1/fits", "200"), "X-Cache"));
   for (const std::string path : {"/v1/fits/{id}", "/v1/jobs/{id}/result", "/v1/jobs/{id}/plot.svg",
-                                 "/v1/fits/{id}/plot.svg"}) {
+                                 "/v1/fits/{id}/plot.svg", "/v1/sweeps/{id}/result"}) {
     INFO(path);
     CHECK(has_header(response("get", path, "200"), "ETag"));
     CHECK(response("get", path, "304").contains("headers"));
