@@ -182,9 +182,12 @@ class Client:
         `on_progress(job)` is called with the job resource after every poll. Raises
         TimeoutError when it is still queued or running after `timeout` seconds.
         """
+        return self._wait(self._job_path(job_id), timeout, poll, on_progress)
+
+    def _wait(self, path, timeout, poll, on_progress):
         deadline = time.monotonic() + timeout
         while True:
-            _, headers, payload = self.request("GET", self._job_path(job_id))
+            _, headers, payload = self.request("GET", path)
             job = json.loads(payload.decode("utf-8"))
             if on_progress is not None:
                 on_progress(job)
@@ -194,8 +197,8 @@ class Client:
             delay = poll if delay is None else delay
             remaining = deadline - time.monotonic()
             if remaining <= 0:
-                raise TimeoutError("job {} still {} after {} s".format(
-                    job_id, job.get("status"), timeout))
+                raise TimeoutError("{} still {} after {} s".format(
+                    path, job.get("status"), timeout))
             self._sleep(min(delay, remaining))
 
     def result(self, job_id):
@@ -223,6 +226,29 @@ class Client:
     def cancel(self, job_id):
         return self._json("DELETE", self._job_path(job_id))
 
+    # Mistuning sweeps: the request of `indicial sweep`, run as a job that survives restarts.
+    def submit_sweep(self, request):
+        return self._json("POST", "/v1/sweeps", request)
+
+    def sweep(self, sweep_id):
+        """The sweep resource: samples_done of samples, and the statistics so far."""
+        return self._json("GET", self._sweep_path(sweep_id))
+
+    def list_sweeps(self, cursor=None, limit=None):
+        return self._json("GET", "/v1/sweeps", query={"cursor": cursor, "limit": limit})
+
+    def wait_sweep(self, sweep_id, timeout=3600.0, poll=0.5, on_progress=None):
+        """Polls until the sweep has finished, as wait() does for a job; returns the sweep."""
+        return self._wait(self._sweep_path(sweep_id), timeout, poll, on_progress)
+
+    def sweep_result(self, sweep_id):
+        """The statistics of every sample of a succeeded sweep."""
+        return self._json("GET", self._sweep_path(sweep_id) + "/result")
+
+    def cancel_sweep(self, sweep_id):
+        """Cancels a queued or running sweep; the statistics of its samples done are kept."""
+        return self._json("DELETE", self._sweep_path(sweep_id))
+
     # Operations.
     def health(self):
         return self._json("GET", "/v1/health")
@@ -236,6 +262,10 @@ class Client:
     @staticmethod
     def _job_path(job_id):
         return "/v1/jobs/" + urllib.parse.quote(job_id, safe="")
+
+    @staticmethod
+    def _sweep_path(sweep_id):
+        return "/v1/sweeps/" + urllib.parse.quote(sweep_id, safe="")
 
 
 def build_parser():

@@ -154,9 +154,19 @@ class StubService(BaseHTTPRequestHandler):
                 "error": None, "links": {"self": "/v1/jobs/j1", "result": "/v1/jobs/j1/result",
                                          "plot": "/v1/jobs/j1/plot.svg"}}
 
+    def sweep(self, status):
+        sweep = self.job(status)
+        sweep.update({"samples": 40, "samples_done": 40 if status == "succeeded" else 10,
+                      "statistics": None,
+                      "links": {"self": "/v1/sweeps/s1", "result": "/v1/sweeps/s1/result"}})
+        sweep["id"] = "s1"
+        return sweep
+
     def do_POST(self):
         request = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
-        if self.path == "/v1/jobs" and "blades" in request:
+        if self.path == "/v1/sweeps" and "distribution" in request:
+            self.send(202, self.sweep("queued"), headers=[("Location", "/v1/sweeps/s1")])
+        elif self.path == "/v1/jobs" and "blades" in request:
             self.send(202, self.job("queued"), headers=[("Location", "/v1/jobs/j1")])
         else:
             self.send(422, {"type": "about:blank", "title": "Invalid request", "status": 422,
@@ -165,7 +175,14 @@ class StubService(BaseHTTPRequestHandler):
                       "application/problem+json")
 
     def do_GET(self):
-        if self.path == "/v1/jobs/j1":
+        if self.path == "/v1/sweeps/s1":
+            StubService.polls += 1
+            done = StubService.polls > 1
+            self.send(200, self.sweep("succeeded" if done else "running"),
+                      headers=[] if done else [("Retry-After", "2")])
+        elif self.path == "/v1/sweeps/s1/result":
+            self.send(200, {"samples": 40})
+        elif self.path == "/v1/jobs/j1":
             StubService.polls += 1
             done = StubService.polls > 2
             self.send(200, self.job("succeeded" if done else "running"),
@@ -209,6 +226,15 @@ class StubServiceTest(unittest.TestCase):
         finished = self.client.wait(job["id"], timeout=60)
         self.assertEqual(finished["status"], "succeeded")
         self.assertEqual(self.sleeps, [3.0, 3.0])
+
+    def test_a_sweep_is_submitted_waited_for_and_its_statistics_read(self):
+        sweep = self.client.submit_sweep({"distribution": {"samples": 40}})
+        seen = []
+        finished = self.client.wait_sweep(sweep["id"], timeout=60, on_progress=seen.append)
+        self.assertEqual(finished["status"], "succeeded")
+        self.assertEqual([s["samples_done"] for s in seen], [10, 40])
+        self.assertEqual(self.sleeps, [2.0])
+        self.assertEqual(self.client.sweep_result("s1"), {"samples": 40})
 
     def test_the_token_is_sent_as_bearer_only_when_set(self):
         def sent(**token):
@@ -341,6 +367,15 @@ class ServiceTest(unittest.TestCase):
         response = self.client.coefficients(example("coefficients_reference.json"))
         self.assertEqual(len(response["rows"]), 4 * 101)
         self.assertEqual(response["cascade"]["elastic_axis"], 0.5)
+
+    def test_a_sweep_runs_to_the_statistics_of_its_samples(self):
+        request = example("sweeps/mistuning_sweep.json")
+        sweep = self.client.wait_sweep(self.client.submit_sweep(request)["id"], timeout=600)
+        self.assertEqual(sweep["status"], "succeeded", sweep.get("error"))
+        self.assertEqual(sweep["samples_done"], 40)
+        statistics = self.client.sweep_result(sweep["id"])
+        self.assertEqual(statistics["samples"], 40)
+        self.assertIn("whitehead_bound", statistics["magnification"])
 
     def test_a_repeated_fit_is_served_from_the_cache(self):
         first = self.client.fit(example("fit_reference.json"))
