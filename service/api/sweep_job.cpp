@@ -17,8 +17,8 @@ using Clock = std::chrono::steady_clock;
 // The stored records of the sweep, as samples, in index order.
 std::vector<SweepSample> stored_samples(const Store& store, const std::string& job_id) {
   std::vector<SweepSample> samples;
-  for (const auto& [index, record] : store.sweep_samples(job_id)) {
-    samples.push_back(sample_from_json(nlohmann::json::parse(record)));
+  for (const auto& stored : store.sweep_samples(job_id)) {
+    samples.push_back(sample_from_json(nlohmann::json::parse(stored.second)));
   }
   return samples;
 }

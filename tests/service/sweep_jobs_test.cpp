@@ -14,6 +14,8 @@
 
 using namespace indicial::service;
 using namespace indicial::service::testing;
+using indicial::sample_seed;
+using indicial::SweepSample;
 
 namespace {
 
@@ -123,7 +125,7 @@ TEST_CASE("a cancelled sweep keeps the statistics of the samples it had done", "
     }
     return true;
   };
-  CHECK_FALSE(run_sweep_job(job, *store, Limits{}, cancelling));
+  CHECK_FALSE(run_sweep_job(job, *store, Limits{}, cancelling).has_value());
   const Job cancelled = *store->get_job(job.id);
   CHECK(cancelled.status == JobStatus::kCancelled);
 
@@ -155,7 +157,7 @@ TEST_CASE("DELETE stops a running sweep and its samples done stay shown", "[swee
   CHECK(shown["status"] == "cancelled");
   const int done = shown["samples_done"];
   CHECK(done < 100000);
-  CHECK(shown["progress"] == Approx(done / 100000.0));
+  CHECK(shown["progress"].get<double>() == Approx(done / 100000.0));
   if (done > 0) CHECK(shown["statistics"]["samples"] == done);
   CHECK(call(running.app, "GET", "/v1/sweeps/" + id + "/result").status == 409);
 }
