@@ -48,14 +48,21 @@ void validate_fit(const RationalFit& fit, Coefficient coefficient, int l) {
   if (fit.form != form_of(coefficient)) {
     throw std::invalid_argument(where + " has the wrong form (bending/pitching)");
   }
-  if (static_cast<int>(fit.a.size()) != fit.poles() + extra) {
-    throw std::invalid_argument(where + " needs " + std::to_string(fit.poles() + extra) +
+  const int needed = fit.poles() + extra + fit.damped_terms();
+  if (static_cast<int>(fit.a.size()) != needed) {
+    throw std::invalid_argument(where + " needs " + std::to_string(needed) +
                                 " coefficients a for " + std::to_string(fit.poles()) +
-                                " poles, has " + std::to_string(fit.a.size()));
+                                " poles and " + std::to_string(fit.damped_terms()) +
+                                " damped-harmonic terms, has " + std::to_string(fit.a.size()));
   }
   for (double mu : fit.mu) {
     if (!(mu > 0.0) || !std::isfinite(mu)) {
       throw std::invalid_argument(where + " has a decay rate mu that is not positive");
+    }
+  }
+  for (const Complex& nu : fit.nu) {
+    if (!(nu.real() > 0.0) || !std::isfinite(nu.real()) || !std::isfinite(nu.imag())) {
+      throw std::invalid_argument(where + " has a complex decay rate nu with Re nu not positive");
     }
   }
 }
@@ -64,18 +71,31 @@ void validate_conjugate_pair(const RationalFit& fit, const RationalFit& mirror,
                              Coefficient coefficient, int l) {
   const std::string where = std::string(name_of(coefficient)) + " at IBPA indices " +
                             std::to_string(l) + " and B - " + std::to_string(l);
-  bool conjugate = fit.mu.size() == mirror.mu.size() && fit.a.size() == mirror.a.size();
+  bool conjugate = fit.mu.size() == mirror.mu.size() && fit.a.size() == mirror.a.size() &&
+                   fit.nu.size() == mirror.nu.size();
   double scale = 0.0;
   for (const Complex& a : fit.a) scale = std::max(scale, std::abs(a));
   constexpr double kTolerance = 1e-10;
   for (std::size_t i = 0; conjugate && i < fit.mu.size(); ++i) {
     conjugate = std::abs(fit.mu[i] - mirror.mu[i]) <= kTolerance * fit.mu[i];
   }
-  for (std::size_t i = 0; conjugate && i < fit.a.size(); ++i) {
+  // The damped-harmonic terms in any order (at a real phase the fit is its own mirror, its
+  // conjugate pairs swapped): each term of the fit has the conjugate term in the mirror.
+  const std::size_t fixed = fit.a.size() - fit.nu.size();
+  for (std::size_t i = 0; conjugate && i < fit.nu.size(); ++i) {
+    conjugate = false;
+    for (std::size_t j = 0; !conjugate && j < mirror.nu.size(); ++j) {
+      conjugate =
+          std::abs(fit.nu[i] - std::conj(mirror.nu[j])) <= kTolerance * std::abs(fit.nu[i]) &&
+          std::abs(fit.a[fixed + i] - std::conj(mirror.a[fixed + j])) <= kTolerance * scale;
+    }
+  }
+  for (std::size_t i = 0; conjugate && i < fixed; ++i) {
     conjugate = std::abs(fit.a[i] - std::conj(mirror.a[i])) <= kTolerance * scale;
   }
   if (!conjugate) {
-    throw std::invalid_argument(where + " are not complex conjugates (same mu, conjugate a)");
+    throw std::invalid_argument(where +
+                                " are not complex conjugates (same mu, conjugate a and nu)");
   }
 }
 
@@ -129,17 +149,19 @@ AeroStateSpace realise(const RotorAeroModel& model, bool coupling, int ibpa_coun
       const int force = force_of(coefficient);
       const int poles = fit.poles();
       Complex lag_sum = 0.0, lag_rate_sum = 0.0;
-      for (int i = 0; i < poles; ++i) {
-        const Complex a = fit.a[i + 1];
-        const double mu = fit.mu[i];
+      // One lag term a p/(p + rate) or a p^2/(p + rate), rate real (mu) or complex (nu).
+      auto add_lag = [&](const Complex& a, const auto& rate) {
         lag_sum += a;
-        lag_rate_sum += a * mu;
+        lag_rate_sum += a * rate;
         if (fit.form == CoefficientForm::bending) {
-          space.channels.push_back({l, force, 0, mu, -a * mu});
+          space.channels.push_back({l, force, 0, rate, -a * rate});
         } else {
-          space.channels.push_back({l, force, 1, mu, a * mu * mu});
+          space.channels.push_back({l, force, 1, rate, a * rate * rate});
         }
-      }
+      };
+      for (int i = 0; i < poles; ++i) add_lag(fit.a[i + 1], fit.mu[i]);
+      const int first_damped = poles + (fit.form == CoefficientForm::bending ? 2 : 3);
+      for (int j = 0; j < fit.damped_terms(); ++j) add_lag(fit.a[first_damped + j], fit.nu[j]);
       if (fit.form == CoefficientForm::bending) {
         space.velocity_gain[l](force, 0) = fit.a[0] + lag_sum;
         space.added_mass[l](force, 0) = fit.a[poles + 1];

@@ -68,11 +68,22 @@ AeroelasticSystem assemble(const RotorStructure& structure, const AeroStateSpace
     system.stiffness_force.block<2, 2>(2 * w, 2 * w) =
         aero.position_gain[l] - structure.mean.stiffness.cast<Complex>();
     system.damping_force.block<2, 2>(2 * w, 2 * w) = aero.velocity_gain[l];
+    // The damped-harmonic lags of one coefficient (force, dof) together represent one
+    // transfer function: in the structural share they weigh like one lag state (1/sqrt(count)).
+    int damped[2][2] = {{0, 0}, {0, 0}};
+    for (int i = aero.first_channel[l]; i < aero.first_channel[l + 1]; ++i) {
+      const LagChannel& channel = aero.channels[i];
+      if (channel.decay_rate.imag() != 0.0) ++damped[channel.force][channel.dof];
+    }
     for (int i = aero.first_channel[l]; i < aero.first_channel[l + 1]; ++i) {
       const LagChannel& channel = aero.channels[i];
       system.lags.push_back({system.size, 2 * w + channel.force, 2 * w + channel.dof,
                              channel.dof == 0, channel.decay_rate, channel.gain});
-      system.scale.push_back(channel.decay_rate * (channel.dof == 0 ? 1.0 : omega0));
+      const double weight = channel.decay_rate.imag() == 0.0
+                                ? 1.0
+                                : 1.0 / std::sqrt(damped[channel.force][channel.dof]);
+      system.scale.push_back(weight * std::abs(channel.decay_rate) *
+                             (channel.dof == 0 ? 1.0 : omega0));
       system.structural.push_back(false);
       ++system.size;
     }

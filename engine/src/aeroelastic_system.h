@@ -19,11 +19,11 @@ namespace indicial::detail {
 
 struct AeroelasticSystem {
   struct Lag {
-    int state = 0;          // index in the state vector
-    int force = 0;          // row of the force (2 w + lift 0 / moment 1)
-    int input = 0;          // column of the input: 2 w (H, through H') or 2 w + 1 (A)
-    bool bending = true;    // input H' (bending) or A (pitching)
-    double decay_rate = 0;  // mu [U/c]
+    int state = 0;        // index in the state vector
+    int force = 0;        // row of the force (2 w + lift 0 / moment 1)
+    int input = 0;        // column of the input: 2 w (H, through H') or 2 w + 1 (A)
+    bool bending = true;  // input H' (bending) or A (pitching)
+    Complex decay_rate;   // mu or nu [U/c]
     Complex gain;
   };
 

@@ -47,7 +47,8 @@ bool finite(const RationalFit& fit) {
     return std::isfinite(value.real()) && std::isfinite(value.imag());
   };
   return std::all_of(fit.mu.begin(), fit.mu.end(), [](double mu) { return std::isfinite(mu); }) &&
-         std::all_of(fit.a.begin(), fit.a.end(), is_finite) && std::isfinite(fit.rms_error) &&
+         std::all_of(fit.a.begin(), fit.a.end(), is_finite) &&
+         std::all_of(fit.nu.begin(), fit.nu.end(), is_finite) && std::isfinite(fit.rms_error) &&
          std::isfinite(fit.max_error);
 }
 

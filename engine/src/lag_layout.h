@@ -21,10 +21,16 @@ struct LagKind {
 struct LagLayout {
   int ibpa_count = 0;
   std::vector<LagKind> kinds;
-  Eigen::ArrayXd decay_rate;  // mu per lag state
+  Eigen::ArrayXd decay_rate;  // Re of the decay rate per lag state (mu, or Re nu)
+  Eigen::ArrayXd frequency;   // Im of the decay rate (0 but for damped-harmonic lags)
   Eigen::ArrayXcd gain;       // force += gain * y per lag state
 
   int size() const { return static_cast<int>(gain.size()); }
+  // The complex decay rates decay_rate + j frequency.
+  Eigen::ArrayXcd rate() const {
+    return decay_rate.cast<Complex>() + Complex(0.0, 1.0) * frequency;
+  }
+  bool all_real() const { return (frequency == 0.0).all(); }
 };
 
 LagLayout lag_layout(const AeroStateSpace& aero);

@@ -173,6 +173,11 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
   for (auto* v : {&blade_h_, &blade_a_, &blade_c_h_, &blade_c_a_}) v->assign(blades_, 0.0);
   if (structure_.coupled) wave_coupling();
   if (direct()) {
+    if (!lags_.all_real()) {
+      throw InputError("march/convolution",
+                       "the direct convolution takes real lags only; damped-harmonic "
+                       "aerodynamics march with the recursive convolution");
+    }
     input_history_.assign(
         2, Eigen::MatrixXcd::Zero(nl_, static_cast<long>(options.steps) * substeps_ + 1));
     history_sum_ = ArrayXcd::Zero(lags_.size());
@@ -180,7 +185,7 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
     full_ = detail::exponential_weights(lags_.decay_rate, ds_);
     store_inputs(0, z_);
   } else {
-    exponential_ = detail::exponential_rk4_weights(lags_.decay_rate, ds_);
+    exponential_ = detail::exponential_rk4_weights(lags_.rate(), ds_);
   }
   size_record();
 }

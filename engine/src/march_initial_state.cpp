@@ -44,8 +44,7 @@ Eigen::VectorXcd initial_state(const InitialConditions& initial, const FlowCondi
       if (kind.dof != 1) continue;
       for (int p = 0; p < kind.poles; ++p) {
         const int first = 4 * nl + kind.first + p * nl;
-        z.segment(first, nl).array() =
-            pitch / lags->decay_rate.segment(kind.first + p * nl, nl).cast<Complex>();
+        z.segment(first, nl).array() = pitch / lags->rate().segment(kind.first + p * nl, nl);
       }
     }
   }

@@ -46,7 +46,7 @@ double fastest_rate(const RotorStructure& structure, const AeroStateSpace& aero)
     for (int k = aero.first_channel[l]; k < aero.first_channel[l + 1]; ++k) {
       const LagChannel& channel = aero.channels[k];
       auto& gains = channel.dof == 0 ? steady_velocity : steady_position;
-      gains(channel.force, channel.dof) += channel.gain / channel.decay_rate;
+      gains(channel.force, channel.dof) += over_rate(channel.gain, channel.decay_rate);
     }
     for (const StructuralMatrices& blade : structure.blades) {
       const Eigen::Matrix2cd inverse = (blade.mass.cast<Complex>() - aero.added_mass[l]).inverse();

@@ -7,10 +7,14 @@
 #pragma once
 
 #include <array>
+#include <complex>
 
 namespace indicial::detail {
 
 // phi_0 .. phi_4 at -x, x >= 0, to round-off (Taylor series for x < 1, the recursion above).
 std::array<double, 5> phi_functions(double x);
+
+// The same at complex x = nu tau with Re x > 0 (a damped oscillation; Taylor series for |x| < 1).
+std::array<std::complex<double>, 5> phi_functions(std::complex<double> x);
 
 }  // namespace indicial::detail

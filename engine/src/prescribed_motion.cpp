@@ -158,8 +158,14 @@ PrescribedMotionForces prescribed_motion_forces(const RotorAeroModel& model,
   std::vector<detail::CubicInputWeights> weights;
   for (std::size_t k = 0; k < lag.size(); ++k) {
     const LagChannel& channel = aero.channels[k];
-    if (channel.dof == 1) lag[k] = alpha.value[channel.ibpa] / channel.decay_rate;
-    weights.push_back(detail::cubic_input_weights(channel.decay_rate, ds));
+    if (channel.decay_rate.imag() != 0.0) {
+      throw InputError("fit",
+                       "prescribed motion takes real-lag aerodynamics only, not "
+                       "damped-harmonic terms");
+    }
+    const double mu = channel.decay_rate.real();
+    if (channel.dof == 1) lag[k] = alpha.value[channel.ibpa] / mu;
+    weights.push_back(detail::cubic_input_weights(mu, ds));
   }
 
   PrescribedMotionForces result;

@@ -21,8 +21,9 @@ inline Complex polynomial_term(Complex p, int power) {
   return power == 0 ? Complex(1.0) : (power == 1 ? p : p * p);
 }
 
-// Lag term: p/(p + mu) for bending, p^2/(p + mu) for pitching.
-inline Complex lag_term(CoefficientForm form, Complex p, double mu) {
+// Lag term: p/(p + mu) for bending, p^2/(p + mu) for pitching (mu real or complex).
+template <typename Rate>
+inline Complex lag_term(CoefficientForm form, Complex p, Rate mu) {
   const Complex numerator = form == CoefficientForm::bending ? p : p * p;
   const Complex denominator = p + mu;
   return numerator * std::conj(denominator) / std::norm(denominator);
@@ -35,17 +36,20 @@ inline Complex lag_term_rate_derivative(CoefficientForm form, Complex p, double 
 }
 
 // The complex least-squares matrix at the samples p, columns ordered as the coefficients a:
-// 1, the lag terms of mu_1..mu_I, then p (and p^2).
+// 1, the lag terms of mu_1..mu_I, then p (and p^2), then the lag terms of nu_1..nu_J.
 inline Eigen::MatrixXcd design_matrix(CoefficientForm form, const Eigen::VectorXcd& p,
-                                      const std::vector<double>& mu) {
+                                      const std::vector<double>& mu,
+                                      const std::vector<Complex>& nu = {}) {
   const int poles = static_cast<int>(mu.size());
-  Eigen::MatrixXcd matrix(p.size(), 1 + poles + polynomial_terms(form) - 1);
+  const int fixed = 1 + poles + polynomial_terms(form) - 1;
+  Eigen::MatrixXcd matrix(p.size(), fixed + static_cast<int>(nu.size()));
   for (Eigen::Index n = 0; n < p.size(); ++n) {
     matrix(n, 0) = 1.0;
     for (int i = 0; i < poles; ++i) matrix(n, 1 + i) = lag_term(form, p(n), mu[i]);
     for (int power = 1; power < polynomial_terms(form); ++power) {
       matrix(n, poles + power) = polynomial_term(p(n), power);
     }
+    for (std::size_t j = 0; j < nu.size(); ++j) matrix(n, fixed + j) = lag_term(form, p(n), nu[j]);
   }
   return matrix;
 }

@@ -8,6 +8,7 @@
 
 #include "rational_basis.h"
 #include "variable_projection.h"
+#include "vector_fitting.h"
 
 namespace indicial {
 namespace {
@@ -16,9 +17,9 @@ void require(bool condition, const std::string& message) {
   if (!condition) throw std::invalid_argument("rational fit: " + message);
 }
 
-// The number of coefficients a of a fit with `poles` lag terms.
-int coefficient_count(CoefficientForm form, int poles) {
-  return 1 + poles + detail::polynomial_terms(form) - 1;
+// The number of coefficients a of a fit with `poles` real and `damped` complex lag terms.
+int coefficient_count(CoefficientForm form, int poles, int damped = 0) {
+  return 1 + poles + detail::polynomial_terms(form) - 1 + damped;
 }
 
 void validate(CoefficientForm form, const std::vector<double>& k,
@@ -35,6 +36,14 @@ void validate(CoefficientForm form, const std::vector<double>& k,
               options.grid_points + options.random_starts > 0,
           "grid_points and random_starts must be >= 0 and not both zero");
   require(options.refined_starts >= 1, "refined_starts must be >= 1");
+  require(std::isfinite(options.damped_tolerance) && options.damped_tolerance > 0.0,
+          "damped_tolerance must be finite and positive");
+  require(options.max_damped_poles >= 2 && options.max_damped_poles <= 60,
+          "max_damped_poles must lie in [2, 60]");
+  require(options.min_damping_ratio >= 0.0 && options.min_damping_ratio < 1.0,
+          "min_damping_ratio must lie in [0, 1)");
+  require(options.relocations >= 1 && options.relocations <= 200,
+          "relocations must lie in [1, 200]");
   require(options.max_iterations >= 1, "max_iterations must be >= 1");
   require(!k.empty(), "no samples");
   require(k.size() == values.size(), "k has " + std::to_string(k.size()) + " samples but values " +
@@ -47,12 +56,24 @@ void validate(CoefficientForm form, const std::vector<double>& k,
     k_max = std::max(k_max, std::abs(k[n]));
   }
   require(k_max > 0.0, "all reduced frequencies are zero");
-  const int poles = options.poles == 0 ? detail::kMaxPoles : options.poles;
+  const int poles =
+      options.damped_harmonic ? 2 : (options.poles == 0 ? detail::kMaxPoles : options.poles);
   const int unknowns = coefficient_count(form, poles);
   const std::size_t equations = options.real_coefficients ? 2 * k.size() : k.size();
   require(equations >= static_cast<std::size_t>(unknowns),
           std::to_string(k.size()) + " samples are too few for " + std::to_string(unknowns) +
               " coefficients");
+}
+
+// The errors of the fit with coefficients fit.a and design matrix `design`, relative to max|C|.
+void measure_error(const Eigen::MatrixXcd& design, const Eigen::VectorXcd& values,
+                   RationalFit& fit) {
+  const Eigen::VectorXcd a = Eigen::Map<const Eigen::VectorXcd>(fit.a.data(), fit.a.size());
+  const Eigen::VectorXd error = (design * a - values).cwiseAbs();
+  const double largest = values.cwiseAbs().maxCoeff();
+  const double reference = largest > 0.0 ? largest : 1.0;
+  fit.max_error = error.maxCoeff() / reference;
+  fit.rms_error = std::sqrt(error.squaredNorm() / static_cast<double>(error.size())) / reference;
 }
 
 struct Coefficients {
@@ -105,14 +126,64 @@ RationalFit fit_with_poles(CoefficientForm form, const Eigen::VectorXcd& p,
   fit.a = std::move(coefficients.a);
   fit.condition_number = coefficients.condition_number;
 
-  const Eigen::VectorXcd a = Eigen::Map<const Eigen::VectorXcd>(fit.a.data(), fit.a.size());
-  const Eigen::VectorXd error = (design * a - values).cwiseAbs();
-  const double largest = values.cwiseAbs().maxCoeff();
-  const double reference = largest > 0.0 ? largest : 1.0;
-  fit.max_error = error.maxCoeff() / reference;
-  fit.rms_error = std::sqrt(error.squaredNorm() / static_cast<double>(error.size())) / reference;
+  measure_error(design, values, fit);
   fit.meets_tolerance = fit.max_error <= options.tolerance;
   return fit;
+}
+
+// The fit with the given real and complex decay rates (theory.md (11.12)): linear least squares
+// for a; at real phases a conjugate pair's two coefficients c +- j d from the real unknowns
+// c, d of the columns f(nu) + f(conj nu) and j (f(nu) - f(conj nu)).
+RationalFit fit_with_decay_rates(CoefficientForm form, const Eigen::VectorXcd& p,
+                                 const Eigen::VectorXcd& values, const detail::DecayRates& rates,
+                                 const RationalFitOptions& options) {
+  RationalFit fit;
+  fit.form = form;
+  fit.mu = rates.mu;
+  fit.nu = rates.nu;
+  const Eigen::MatrixXcd design = detail::design_matrix(form, p, fit.mu, fit.nu);
+  const Eigen::Index first = coefficient_count(form, fit.poles());
+  const Complex j(0.0, 1.0);
+  Eigen::MatrixXcd combined = design;
+  if (options.real_coefficients) {
+    for (Eigen::Index c = first; c + 1 < design.cols(); c += 2) {
+      combined.col(c) = design.col(c) + design.col(c + 1);
+      combined.col(c + 1) = j * (design.col(c) - design.col(c + 1));
+    }
+  }
+  Coefficients coefficients = solve_coefficients(combined, values, options.real_coefficients);
+  fit.a = std::move(coefficients.a);
+  if (options.real_coefficients) {
+    for (Eigen::Index c = first; c + 1 < design.cols(); c += 2) {
+      const Complex sum = fit.a[c], difference = fit.a[c + 1];
+      fit.a[c] = sum + j * difference;
+      fit.a[c + 1] = sum - j * difference;
+    }
+  }
+  fit.condition_number = coefficients.condition_number;
+  measure_error(design, values, fit);
+  fit.meets_tolerance = fit.max_error <= options.damped_tolerance;
+  return fit;
+}
+
+// The damped-harmonic fit of the fewest poles (2, 4, ...) meeting damped_tolerance, the best
+// relocation of each order; the best fit found if none meets it.
+RationalFit damped_harmonic_fit(CoefficientForm form, const Eigen::VectorXcd& p,
+                                const Eigen::VectorXcd& values, const RationalFitOptions& options) {
+  const int terms = detail::polynomial_terms(form);
+  const Eigen::Index equations = options.real_coefficients ? 2 * p.size() : p.size();
+  RationalFit best;
+  best.max_error = std::numeric_limits<double>::infinity();
+  for (int poles = 2; poles <= options.max_damped_poles; poles += 2) {
+    if (2 * poles + terms > equations) break;
+    for (const detail::DecayRates& rates : detail::relocated_decay_rates(
+             p, values, terms, poles, options.real_coefficients, options)) {
+      RationalFit fit = fit_with_decay_rates(form, p, values, rates, options);
+      if (fit.max_error < best.max_error) best = std::move(fit);
+    }
+    if (best.meets_tolerance) break;
+  }
+  return best;
 }
 
 // Two neighbouring decay rates held at the minimum ratio: the optimum lies on the constraint,
@@ -129,9 +200,12 @@ bool crowds_separation_bound(const RationalFit& fit, double min_pole_ratio) {
 
 Complex RationalFit::operator()(Complex k) const {
   const int lags = poles();
-  if (static_cast<int>(a.size()) != coefficient_count(form, lags)) {
+  const int fixed = coefficient_count(form, lags);
+  if (static_cast<int>(a.size()) != coefficient_count(form, lags, damped_terms())) {
     throw std::invalid_argument("rational fit: " + std::to_string(a.size()) +
-                                " coefficients do not match " + std::to_string(lags) + " poles");
+                                " coefficients do not match " + std::to_string(lags) +
+                                " poles and " + std::to_string(damped_terms()) +
+                                " damped-harmonic terms");
   }
   const Complex p = Complex(0.0, 1.0) * k;
   Complex value = a[0];
@@ -139,6 +213,7 @@ Complex RationalFit::operator()(Complex k) const {
   for (int power = 1; power < detail::polynomial_terms(form); ++power) {
     value += a[lags + power] * detail::polynomial_term(p, power);
   }
+  for (int j = 0; j < damped_terms(); ++j) value += a[fixed + j] * detail::lag_term(form, p, nu[j]);
   return value;
 }
 
@@ -148,6 +223,7 @@ RationalFit fit_rational(CoefficientForm form, const std::vector<double>& k,
   Eigen::VectorXcd p(k.size());
   for (std::size_t n = 0; n < k.size(); ++n) p(n) = Complex(0.0, k[n]);
   const Eigen::VectorXcd samples = Eigen::Map<const Eigen::VectorXcd>(values.data(), values.size());
+  if (options.damped_harmonic) return damped_harmonic_fit(form, p, samples, options);
   if (options.poles > 0) return fit_with_poles(form, p, samples, options.poles, options);
   // The fewest poles meeting the tolerance; when those crowd the separation bound, the next
   // order too, and the better of the two.
@@ -167,6 +243,7 @@ RationalFit fit_rational(CoefficientForm form, const std::vector<double>& k,
 RationalFit conjugate(const RationalFit& fit) {
   RationalFit mirrored = fit;
   for (Complex& coefficient : mirrored.a) coefficient = std::conj(coefficient);
+  for (Complex& rate : mirrored.nu) rate = std::conj(rate);
   return mirrored;
 }
 

@@ -83,7 +83,7 @@ VectorXcd initial_state(const AeroelasticSystem& system, const AeroStateSpace& a
     }
     for (int i = aero.first_channel[l]; i < aero.first_channel[l + 1]; ++i) {
       if (aero.channels[i].dof == 1) {
-        z[o + 4 + i - aero.first_channel[l]] = z[o + 1] / aero.channels[i].decay_rate;
+        z[o + 4 + i - aero.first_channel[l]] = over_rate(z[o + 1], aero.channels[i].decay_rate);
       }
     }
   }

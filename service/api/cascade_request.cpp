@@ -25,12 +25,6 @@ CascadeInput read_cascade(const ObjectReader& request) {
   return {Cascade{radians(stagger_deg), pitch, elastic_axis, mach}, stagger_deg};
 }
 
-void require_incompressible(const CascadeInput& cascade) {
-  require(cascade.geometry.mach == 0.0, "/cascade/mach",
-          "time-domain models are incompressible only in this version: fits, jobs, stability, "
-          "flutter and forced response need mach 0 (coefficients accept 0 <= mach <= 0.95)");
-}
-
 RotorSelection read_rotor(const ObjectReader& request, const Limits& limits, bool allow_ibpa_list) {
   RotorSelection rotor;
   const bool has_list = allow_ibpa_list && request.has("ibpa_deg");

@@ -28,9 +28,6 @@ struct CascadeInput {
 // mach in [0, 1) (default 0).
 CascadeInput read_cascade(const ObjectReader& request);
 
-// Refuses (422 at /cascade/mach) a compressible cascade where a time-domain model is needed.
-void require_incompressible(const CascadeInput& cascade);
-
 // request["blades"] or request["ibpa_deg"] (exactly one; blades only when ibpa_deg is not allowed).
 RotorSelection read_rotor(const ObjectReader& request, const Limits& limits, bool allow_ibpa_list);
 

@@ -21,14 +21,21 @@ const char* form_name(CoefficientForm form) {
 nlohmann::json fit_result_json(const RationalFit& fit) {
   nlohmann::json a = nlohmann::json::array();
   for (const Complex& value : fit.a) a.push_back(complex_json(value));
-  return {{"form", form_name(fit.form)},
-          {"poles", fit.poles()},
-          {"mu", fit.mu},
-          {"a", std::move(a)},
-          {"rms_error", fit.rms_error},
-          {"max_error", fit.max_error},
-          {"condition_number", fit.condition_number},
-          {"meets_tolerance", fit.meets_tolerance}};
+  nlohmann::json result = {{"form", form_name(fit.form)},
+                           {"poles", fit.poles()},
+                           {"mu", fit.mu},
+                           {"a", std::move(a)},
+                           {"rms_error", fit.rms_error},
+                           {"max_error", fit.max_error},
+                           {"condition_number", fit.condition_number},
+                           {"meets_tolerance", fit.meets_tolerance}};
+  if (fit.damped_terms() > 0) {
+    nlohmann::json nu = nlohmann::json::array();
+    for (const Complex& rate : fit.nu) nu.push_back(complex_json(rate));
+    result["damped_terms"] = fit.damped_terms();
+    result["nu"] = std::move(nu);
+  }
+  return result;
 }
 
 RationalFit fit_from_json(const nlohmann::json& value, CoefficientForm form,
@@ -37,6 +44,10 @@ RationalFit fit_from_json(const nlohmann::json& value, CoefficientForm form,
   fit.form = form;
   try {
     fit.mu = value.at("mu").get<std::vector<double>>();
+    if (value.contains("nu")) {
+      for (const auto& nu : value.at("nu"))
+        fit.nu.emplace_back(nu.at("re").get<double>(), nu.at("im").get<double>());
+    }
     for (const auto& a : value.at("a"))
       fit.a.emplace_back(a.at("re").get<double>(), a.at("im").get<double>());
     fit.rms_error = value.at("rms_error").get<double>();
@@ -46,7 +57,8 @@ RationalFit fit_from_json(const nlohmann::json& value, CoefficientForm form,
   } catch (const nlohmann::json::exception&) {
     throw RequestError(pointer, "names a stored fit that cannot be read");
   }
-  const std::size_t expected = fit.mu.size() + (form == CoefficientForm::bending ? 2 : 3);
+  const std::size_t expected =
+      fit.mu.size() + (form == CoefficientForm::bending ? 2 : 3) + fit.nu.size();
   require(fit.a.size() == expected, pointer, "names a stored fit that cannot be read");
   return fit;
 }
@@ -61,7 +73,10 @@ nlohmann::json requested_terms_json(const FitRequest& request) {
 
 nlohmann::json fit_warnings(const nlohmann::json& document) {
   nlohmann::json warnings = nlohmann::json::array();
-  const double tolerance = document.at("fit").at("tolerance").get<double>();
+  const nlohmann::json& settings = document.at("fit");
+  const double tolerance = settings.contains("damped_tolerance")
+                               ? settings.at("damped_tolerance").get<double>()
+                               : settings.at("tolerance").get<double>();
   for (const nlohmann::json& entry : document.at("ibpas")) {
     for (const char* name : {"C_Lh", "C_La", "C_Mh", "C_Ma"}) {
       const nlohmann::json& fit = entry.at(name);
@@ -81,34 +96,64 @@ nlohmann::json fit_warnings(const nlohmann::json& document) {
   return warnings;
 }
 
-CascadeFitOptions read_fit_settings(const ObjectReader& request, bool& auto_poles) {
+void require_fits_meet_tolerance(const nlohmann::json& document, const std::string& pointer) {
+  const nlohmann::json warnings = fit_warnings(document);
+  if (warnings.empty()) return;
+  throw RequestError(pointer, warnings.front().at("message").get<std::string>() +
+                                  ": raise fit/max_damped_poles or fit/damped_tolerance, or "
+                                  "lower fit/k_max");
+}
+
+CascadeFitOptions read_fit_settings(const ObjectReader& request, bool& auto_poles,
+                                    bool compressible) {
   CascadeFitOptions settings;
   settings.coefficients.terms = read_solver_terms(request);
   auto_poles = false;
   settings.rational.poles = 2;
+  settings.rational.damped_harmonic = compressible;
   if (request.has("fit")) {
-    const ObjectReader fit = request.object("fit", {"poles", "tolerance", "k_max", "samples"});
-    require_all({[&] {
-                   if (fit.has("poles") && fit.at("poles").is_string()) {
-                     require(fit.string("poles") == "auto", fit.pointer_to("poles"),
-                             "must be an integer from 1 to 4 or \"auto\"");
-                     auto_poles = true;
-                     settings.rational.poles = 0;
-                   } else {
-                     settings.rational.poles = fit.integer_or("poles", 2, 1, 4);
-                   }
-                 },
-                 [&] {
-                   settings.rational.tolerance = fit.number_or("tolerance", 1e-3);
-                   require(settings.rational.tolerance > 0.0, fit.pointer_to("tolerance"),
-                           "must be > 0");
-                 },
-                 [&] {
-                   settings.k_max = fit.number_or("k_max", 10.0);
-                   require(settings.k_max > 0.0 && settings.k_max <= 50.0, fit.pointer_to("k_max"),
-                           "must be > 0 and <= 50");
-                 },
-                 [&] { settings.samples = fit.integer_or("samples", 101, 5, 2001); }});
+    const ObjectReader fit =
+        request.object("fit", {"poles", "tolerance", "k_max", "samples", "damped_harmonic",
+                               "damped_tolerance", "max_damped_poles", "min_damping_ratio"});
+    require_all(
+        {[&] {
+           if (fit.has("poles") && fit.at("poles").is_string()) {
+             require(fit.string("poles") == "auto", fit.pointer_to("poles"),
+                     "must be an integer from 1 to 4 or \"auto\"");
+             auto_poles = true;
+             settings.rational.poles = 0;
+           } else {
+             settings.rational.poles = fit.integer_or("poles", 2, 1, 4);
+           }
+         },
+         [&] {
+           settings.rational.tolerance = fit.number_or("tolerance", 1e-3);
+           require(settings.rational.tolerance > 0.0, fit.pointer_to("tolerance"), "must be > 0");
+         },
+         [&] {
+           settings.k_max = fit.number_or("k_max", 10.0);
+           require(settings.k_max > 0.0 && settings.k_max <= 50.0, fit.pointer_to("k_max"),
+                   "must be > 0 and <= 50");
+         },
+         [&] { settings.samples = fit.integer_or("samples", 101, 5, 2001); },
+         [&] {
+           settings.rational.damped_harmonic = fit.boolean_or("damped_harmonic", compressible);
+         },
+         [&] {
+           settings.rational.damped_tolerance = fit.number_or("damped_tolerance", 0.02);
+           require(settings.rational.damped_tolerance > 0.0 &&
+                       settings.rational.damped_tolerance <= 1.0,
+                   fit.pointer_to("damped_tolerance"), "must be > 0 and <= 1");
+         },
+         [&] {
+           settings.rational.max_damped_poles = fit.integer_or("max_damped_poles", 40, 2, 60);
+         },
+         [&] {
+           settings.rational.min_damping_ratio = fit.number_or("min_damping_ratio", 0.05);
+           require(settings.rational.min_damping_ratio >= 0.01 &&
+                       settings.rational.min_damping_ratio <= 0.9,
+                   fit.pointer_to("min_damping_ratio"), "must lie in [0.01, 0.9]");
+         }});
   }
   return settings;
 }
@@ -117,9 +162,9 @@ FitRequest read_fit_request(const nlohmann::json& body, const Limits& limits) {
   const ObjectReader request(body, "", {"cascade", "blades", "ibpa_deg", "fit", "options"});
   FitRequest parsed;
   parsed.cascade = read_cascade(request);
-  require_incompressible(parsed.cascade);
   parsed.rotor = read_rotor(request, limits, true);
-  parsed.settings = read_fit_settings(request, parsed.auto_poles);
+  parsed.settings =
+      read_fit_settings(request, parsed.auto_poles, parsed.cascade.geometry.mach > 0.0);
   return parsed;
 }
 
@@ -130,17 +175,25 @@ FitRequest fit_request_for_rotor(const ObjectReader& request, const CascadeInput
   parsed.rotor.blades = blades;
   for (int l = 0; l < blades; ++l) parsed.rotor.ibpas_deg.push_back(360.0 * l / blades);
   parsed.rotor.ibpas = rotor_ibpas(blades);
-  parsed.settings = read_fit_settings(request, parsed.auto_poles);
+  parsed.settings = read_fit_settings(request, parsed.auto_poles, cascade.geometry.mach > 0.0);
   return parsed;
 }
 
 nlohmann::json fit_settings_json(const FitRequest& request) {
   const CascadeFitOptions& settings = request.settings;
-  return {{"poles",
-           request.auto_poles ? nlohmann::json("auto") : nlohmann::json(settings.rational.poles)},
-          {"tolerance", settings.rational.tolerance},
-          {"k_max", settings.k_max},
-          {"samples", settings.samples}};
+  nlohmann::json json = {{"poles", request.auto_poles ? nlohmann::json("auto")
+                                                      : nlohmann::json(settings.rational.poles)},
+                         {"tolerance", settings.rational.tolerance},
+                         {"k_max", settings.k_max},
+                         {"samples", settings.samples}};
+  // Only damped-harmonic fits name their settings: real-lag identities stay as they were.
+  if (settings.rational.damped_harmonic) {
+    json["damped_harmonic"] = true;
+    json["damped_tolerance"] = settings.rational.damped_tolerance;
+    json["max_damped_poles"] = settings.rational.max_damped_poles;
+    json["min_damping_ratio"] = settings.rational.min_damping_ratio;
+  }
+  return json;
 }
 
 nlohmann::json fit_identity(const FitRequest& request) {

@@ -19,7 +19,12 @@ struct FitRequest {
 
 // request["fit"]: {"poles": 1..4 | "auto", "tolerance", "k_max", "samples"} with defaults
 // 2, 1e-3, 10, 101; and request["options"]["terms"].
-CascadeFitOptions read_fit_settings(const ObjectReader& request, bool& auto_poles);
+// compressible (mach > 0) turns the damped-harmonic terms on unless fit/damped_harmonic says no.
+CascadeFitOptions read_fit_settings(const ObjectReader& request, bool& auto_poles,
+                                    bool compressible);
+
+// 422 at `pointer` naming the first fit of the document that misses its tolerance.
+void require_fits_meet_tolerance(const nlohmann::json& document, const std::string& pointer);
 
 FitRequest read_fit_request(const nlohmann::json& body, const Limits& limits);
 

@@ -130,7 +130,6 @@ bool is_mistuned(const std::vector<BladeProperties>& blades) {
 RotorSource read_rotor_source(const ObjectReader& request, const Limits& limits) {
   RotorSource source;
   source.cascade = read_cascade(request);
-  require_incompressible(source.cascade);
   source.blades = request.integer("blades", 1, limits.max_blades);
   if (request.has("fit_id")) {
     require(!request.has("fit"), request.pointer_to("fit_id"),
@@ -157,7 +156,9 @@ nlohmann::json stored_fit_of(const RotorSource& source, const Store* store) {
 
 std::optional<RotorAeroModel> check_rotor_source(const RotorSource& source, const Store* store) {
   if (!source.fit_id) return std::nullopt;
-  return rotor_model_from_fit_document(stored_fit_of(source, store), source.blades, "/fit_id");
+  const nlohmann::json document = stored_fit_of(source, store);
+  if (source.cascade.geometry.mach > 0.0) require_fits_meet_tolerance(document, "/fit_id");
+  return rotor_model_from_fit_document(document, source.blades, "/fit_id");
 }
 
 RotorRequest resolve_rotor(const RotorSource& source, Store* store) {
@@ -166,8 +167,10 @@ RotorRequest resolve_rotor(const RotorSource& source, Store* store) {
   rotor.blades = source.blades;
   const nlohmann::json document =
       source.fit_id ? stored_fit_of(source, store) : obtain_fit(*source.fit, store).document;
-  rotor.aerodynamics =
-      rotor_model_from_fit_document(document, source.blades, source.fit_id ? "/fit_id" : "/fit");
+  const std::string pointer = source.fit_id ? "/fit_id" : "/fit";
+  // A compressible rotor marches only with fits that meet their tolerance.
+  if (source.cascade.geometry.mach > 0.0) require_fits_meet_tolerance(document, pointer);
+  rotor.aerodynamics = rotor_model_from_fit_document(document, source.blades, pointer);
   rotor.warnings = fit_warnings(document);
   rotor.fit_k_max = document.value(nlohmann::json::json_pointer("/fit/k_max"), 0.0);
   return rotor;

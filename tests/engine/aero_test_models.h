@@ -80,12 +80,17 @@ inline Complex evaluate(const RationalFit& fit, Complex k) {
   for (int i = 0; i < poles; ++i) {
     value += fit.a[i + 1] * (bending ? p : p * p) / (p + fit.mu[i]);
   }
+  const int first_damped = poles + (bending ? 2 : 3);
+  for (std::size_t j = 0; j < fit.nu.size(); ++j) {
+    value += fit.a[first_damped + j] * (bending ? p : p * p) / (p + fit.nu[j]);
+  }
   return value;
 }
 
 inline RationalFit mirrored(const RationalFit& fit) {
   RationalFit mirror = fit;
   for (Complex& a : mirror.a) a = std::conj(a);
+  for (Complex& nu : mirror.nu) nu = std::conj(nu);
   return mirror;
 }
 
@@ -115,6 +120,22 @@ inline IbpaModel synthetic_model(double beta) {
     for (Complex& a : fit->a) {
       a = a * (1.0 + 0.3 * std::cos(beta)) + 0.2 * kJ * std::sin(beta) * std::abs(a);
     }
+  }
+  return model;
+}
+
+// synthetic_model with damped-harmonic terms (complex decay rates) in every fit: at real phases
+// (beta = 0, pi) a conjugate pair with conjugate coefficients, elsewhere two one-sided terms.
+inline IbpaModel resonant_model(double beta) {
+  IbpaModel model = synthetic_model(beta);
+  const bool real_phase = std::abs(std::sin(beta)) < 1e-12;
+  for (RationalFit* fit :
+       {&model.lift_h, &model.lift_alpha, &model.moment_h, &model.moment_alpha}) {
+    const Complex nu(0.3 + 0.05 * std::cos(beta), 1.6 + 0.3 * std::cos(beta));
+    const Complex b = 0.08 * std::abs(fit->a[0]) * Complex(1.0, 0.5 * std::sin(beta) + 0.3);
+    fit->nu = {nu, real_phase ? std::conj(nu) : Complex(0.5, -2.8)};
+    fit->a.push_back(b);
+    fit->a.push_back(real_phase ? std::conj(b) : 0.5 * b);
   }
   return model;
 }

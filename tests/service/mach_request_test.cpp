@@ -1,5 +1,5 @@
-// cascade.mach at the API: coefficients at M = 0.5, its range, the time-domain refusal and the
-// fit identity.
+// cascade.mach at the API: coefficients at M = 0.5, its range, damped-harmonic fits at M > 0,
+// the refusal of fits missing their tolerance and the fit identity.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
@@ -58,11 +58,33 @@ TEST_CASE("mach outside 0 <= M < 1 is refused at /cascade/mach", "[mach]") {
         }) == "/cascade/mach");
 }
 
-TEST_CASE("time-domain requests refuse mach > 0 at /cascade/mach", "[mach]") {
+TEST_CASE("fits at mach > 0 take damped-harmonic terms; at mach 0 they stay real-lag fits",
+          "[mach]") {
   const Limits limits;
-  CHECK(refused_at([&] { read_fit_request(with_mach(fit_request(), 0.5), limits); }) ==
-        "/cascade/mach");
-  CHECK(refused_at([&] { read_fit_request(with_mach(fit_request(), 0.0), limits); }) == "none");
+  const FitRequest compressible = read_fit_request(with_mach(fit_request(), 0.5), limits);
+  CHECK(compressible.settings.rational.damped_harmonic);
+  CHECK(fit_settings_json(compressible)["damped_tolerance"] == 0.02);
+  const FitRequest incompressible = read_fit_request(fit_request(), limits);
+  CHECK(!incompressible.settings.rational.damped_harmonic);
+  CHECK(!fit_settings_json(incompressible).contains("damped_harmonic"));
+}
+
+TEST_CASE("a compressible rotor refuses a fit that misses its tolerance, naming it", "[mach]") {
+  const Json document = {{"fit", {{"tolerance", 1e-3}, {"damped_tolerance", 0.02}}},
+                         {"ibpas",
+                          {{{"ibpa_deg", 90.0},
+                            {"C_Lh", {{"meets_tolerance", true}, {"max_error", 0.01}}},
+                            {"C_La", {{"meets_tolerance", true}, {"max_error", 0.01}}},
+                            {"C_Mh", {{"meets_tolerance", true}, {"max_error", 0.01}}},
+                            {"C_Ma", {{"meets_tolerance", false}, {"max_error", 0.05}}}}}}};
+  try {
+    require_fits_meet_tolerance(document, "/fit");
+    FAIL("no refusal");
+  } catch (const RequestError& error) {
+    REQUIRE(!error.errors().empty());
+    CHECK(error.errors().front().pointer == "/fit");
+    CHECK(error.errors().front().message.find("C_Ma") != std::string::npos);
+  }
 }
 
 TEST_CASE("the fit identity carries mach only when it is not 0", "[mach]") {

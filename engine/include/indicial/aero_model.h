@@ -46,14 +46,20 @@ const RationalFit& fit_of(const IbpaModel& model, Coefficient coefficient);
 void validate(const RotorAeroModel& model);
 
 // One exponential lag term of the realisation: y' = -decay_rate y + input, force += gain y.
-// The input is h' for a bending coefficient and alpha for a pitching one.
+// The input is h' for a bending coefficient and alpha for a pitching one. The decay rate is
+// complex (Re > 0) for a damped-harmonic term nu: then y is a damped oscillation.
 struct LagChannel {
-  int ibpa = 0;           // index l of the phase angle
-  int force = 0;          // 0 lift, 1 moment
-  int dof = 0;            // 0 bending (input h'), 1 pitching (input alpha)
-  double decay_rate = 0;  // mu [U/c]
-  Complex gain;           // -a_i mu_i (bending) or a_i mu_i^2 (pitching)
+  int ibpa = 0;        // index l of the phase angle
+  int force = 0;       // 0 lift, 1 moment
+  int dof = 0;         // 0 bending (input h'), 1 pitching (input alpha)
+  Complex decay_rate;  // mu or nu [U/c]
+  Complex gain;        // -a_i mu_i (bending) or a_i mu_i^2 (pitching)
 };
+
+// x / rate, by real division when the rate is real (so real lags keep their exact arithmetic).
+inline Complex over_rate(Complex x, Complex rate) {
+  return rate.imag() == 0.0 ? x / rate.real() : x / rate;
+}
 
 // The realisation of a rotor model for the phase angles l = 0..ibpa_count-1. Per IBPA the force
 // (lift, moment) is position_gain * (h, alpha) + velocity_gain * (h', alpha')
