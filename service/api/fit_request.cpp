@@ -1,7 +1,9 @@
 #include "fit_request.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <ctime>
 #include <optional>
 #include <sstream>
@@ -96,6 +98,26 @@ nlohmann::json fit_warnings(const nlohmann::json& document) {
   return warnings;
 }
 
+void check_compressible_fit_rows(const FitRequest& request, const Limits& limits) {
+  if (request.cascade.geometry.mach == 0.0) return;
+  // The coefficient rows a compressible fit computes: one per folded phase angle and sample.
+  std::vector<double> folded;
+  for (double ibpa : request.rotor.ibpas) {
+    const double angle = std::min(ibpa, 2.0 * kPi - ibpa);
+    if (std::none_of(folded.begin(), folded.end(),
+                     [&](double f) { return std::abs(f - angle) < 1e-12; })) {
+      folded.push_back(angle);
+    }
+  }
+  const std::int64_t rows =
+      static_cast<std::int64_t>(folded.size()) * request.settings.samples;
+  require(rows <= limits.max_compressible_coefficient_rows, "/fit/samples",
+          "a fit at mach > 0 computes phase angles x samples = " + std::to_string(rows) +
+              " coefficient rows, over the limit of " +
+              std::to_string(limits.max_compressible_coefficient_rows) +
+              ": lower fit.samples or the blade count");
+}
+
 void require_fits_meet_tolerance(const nlohmann::json& document, const std::string& pointer) {
   const nlohmann::json warnings = fit_warnings(document);
   if (warnings.empty()) return;
@@ -165,6 +187,7 @@ FitRequest read_fit_request(const nlohmann::json& body, const Limits& limits) {
   parsed.rotor = read_rotor(request, limits, true);
   parsed.settings =
       read_fit_settings(request, parsed.auto_poles, parsed.cascade.geometry.mach > 0.0);
+  check_compressible_fit_rows(parsed, limits);
   return parsed;
 }
 

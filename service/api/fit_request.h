@@ -23,6 +23,10 @@ struct FitRequest {
 CascadeFitOptions read_fit_settings(const ObjectReader& request, bool& auto_poles,
                                     bool compressible);
 
+// 422 at /fit/samples when a fit at mach > 0 would compute more coefficient rows (folded phase
+// angles x samples) than limits.max_compressible_coefficient_rows.
+void check_compressible_fit_rows(const FitRequest& request, const Limits& limits);
+
 // 422 at `pointer` naming the first fit of the document that misses its tolerance.
 void require_fits_meet_tolerance(const nlohmann::json& document, const std::string& pointer);
 

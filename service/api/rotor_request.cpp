@@ -137,6 +137,7 @@ RotorSource read_rotor_source(const ObjectReader& request, const Limits& limits)
     source.fit_id = request.string("fit_id");
   } else {
     source.fit = fit_request_for_rotor(request, source.cascade, source.blades);
+    check_compressible_fit_rows(*source.fit, limits);
   }
   return source;
 }

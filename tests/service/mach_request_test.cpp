@@ -125,3 +125,11 @@ TEST_CASE("the shipped compressible examples are answered with finite coefficien
     }
   }
 }
+
+TEST_CASE("a fit at mach > 0 is bounded by the compressible row limit", "[mach]") {
+  Limits limits;
+  limits.max_compressible_coefficient_rows = 10;  // below one phase angle's 101 samples
+  CHECK(refused_at([&] { read_fit_request(with_mach(fit_request(), 0.5), limits); }) ==
+        "/fit/samples");
+  CHECK(refused_at([&] { read_fit_request(fit_request(), limits); }) == "none");
+}
