@@ -136,7 +136,7 @@ Eigen::MatrixXcd state_matrix(const AeroelasticSystem& system) {
   }
   for (const AeroelasticSystem::Lag& lag : system.lags) {
     const int o = system.offset[lag.input / 2];
-    a(lag.state, lag.state) = -lag.decay_rate;
+    a(lag.state, lag.state) = Complex(0.0) - lag.decay_rate;  // +0 imaginary part for real mu
     a(lag.state, lag.bending ? o + 2 : o + 1) += 1.0;
   }
   return a;

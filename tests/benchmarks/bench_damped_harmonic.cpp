@@ -94,7 +94,7 @@ int main() {
     }
   }
   std::printf(
-      "march 4 blades, 1700 steps: M = 0.5 damped-harmonic (%d lag terms) %.1f ms cpu, "
+      "march 4 blades, 1700 steps: M = 0.5 damped-harmonic (%d lag terms in the fits) %.1f ms cpu, "
       "M = 0 two real lags (32 lag terms) %.1f ms cpu\n",
       states, march_ms(damped), march_ms(real_lags));
   return 0;
