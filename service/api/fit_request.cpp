@@ -109,8 +109,7 @@ void check_compressible_fit_rows(const FitRequest& request, const Limits& limits
       folded.push_back(angle);
     }
   }
-  const std::int64_t rows =
-      static_cast<std::int64_t>(folded.size()) * request.settings.samples;
+  const std::int64_t rows = static_cast<std::int64_t>(folded.size()) * request.settings.samples;
   require(rows <= limits.max_compressible_coefficient_rows, "/fit/samples",
           "a fit at mach > 0 computes phase angles x samples = " + std::to_string(rows) +
               " coefficient rows, over the limit of " +
