@@ -16,6 +16,7 @@
 #include "lag_weights.h"
 #include "march_initial_state.h"
 #include "march_step_control.h"
+#include "rotor_friction.h"
 #include "rotor_structure.h"
 #include "wave_forcing.h"
 
@@ -55,7 +56,7 @@ class RotorMarcher {
   RotorMarcher(const std::vector<BladeProperties>& blades, const FlowConditions& flow,
                const RotorAeroModel& model, const InitialConditions& initial,
                const MarchOptions& options, const std::optional<EngineOrderForcing>& forcing,
-               const InterbladeCoupling& interblade);
+               const InterbladeCoupling& interblade, const FrictionDampers& friction);
 
   MarchResult run(const ProgressCallback& progress);
 
@@ -84,6 +85,8 @@ class RotorMarcher {
   void subtract_stiffness_mistuning(const VectorXcd& z);
   void wave_coupling();
   void subtract_coupling(const VectorXcd& z);
+  void add_friction(const VectorXcd& z);
+  void advance_friction();
   void internal_step(bool record_first_stage);
   void record(double s, const VectorXcd& z, const VectorXcd& dz);
   void store_inputs(long step, const VectorXcd& z);
@@ -100,6 +103,7 @@ class RotorMarcher {
   detail::LagLayout lags_;
   detail::EffectiveMass mass_;
   detail::WaveForcing forcing_;
+  std::optional<detail::RotorFriction> friction_;
   int state_lags_;  // lag states in the state vector
   int substeps_;
   double ds_;       // internal step (engine time)
@@ -128,6 +132,7 @@ class RotorMarcher {
   ArrayXcd coupling_stiffness_[2], coupling_damping_[2];
   // Mistuned coupling: blade states [h, alpha, h', alpha'] (4 B) and coupling forces (2 B).
   Eigen::VectorXd blade_states_, coupling_forces_;
+  long amplitude_from_ = 0;  // friction: the first internal step of the amplitude window
 
   MarchResult result_;
 };
@@ -136,7 +141,7 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
                            const RotorAeroModel& model, const InitialConditions& initial,
                            const MarchOptions& options,
                            const std::optional<EngineOrderForcing>& forcing,
-                           const InterbladeCoupling& interblade)
+                           const InterbladeCoupling& interblade, const FrictionDampers& friction)
     : options_(options),
       flow_(flow),
       blades_(model.blades()),
@@ -147,9 +152,12 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
       lags_(detail::lag_layout(aero_)),
       mass_(structure_, aero_, transform_),
       forcing_(forcing, flow, blades_),
+      friction_(friction.none()
+                    ? std::nullopt
+                    : std::make_optional<detail::RotorFriction>(friction, blades_, flow)),
       state_lags_(direct() ? 0 : lags_.size()),
       substeps_(choose_substeps(forcing)),
-      ds_(options.end_time / options.steps * flow.velocity / flow.chord / substeps_) {
+      ds_(options.end_time / options.steps * EngineUnits(flow).rate / substeps_) {
   for (int f = 0; f < 2; ++f) {
     position_[f].resize(nl_);
     for (int d = 0; d < 2; ++d) {
@@ -172,6 +180,8 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
   index_lag_inputs();
   for (auto* v : {&blade_h_, &blade_a_, &blade_c_h_, &blade_c_a_}) v->assign(blades_, 0.0);
   if (structure_.coupled) wave_coupling();
+  const long internal = static_cast<long>(options.steps) * substeps_;
+  amplitude_from_ = internal - static_cast<long>(friction.amplitude_window * internal);
   if (direct()) {
     if (!lags_.all_real()) {
       throw InputError("march/convolution",
@@ -191,8 +201,10 @@ RotorMarcher::RotorMarcher(const std::vector<BladeProperties>& blades, const Flo
 }
 
 int RotorMarcher::choose_substeps(const std::optional<EngineOrderForcing>& forcing) const {
-  return detail::budgeted_substeps(detail::fastest_rate(structure_, aero_), flow_, options_,
-                                   forcing);
+  const Eigen::MatrixXd none;
+  const Eigen::MatrixXd& contacts = friction_ ? friction_->stuck_stiffness() : none;
+  return detail::budgeted_substeps(detail::fastest_rate(structure_, aero_, contacts), flow_,
+                                   options_, forcing);
 }
 
 void RotorMarcher::size_record() {
@@ -202,6 +214,11 @@ void RotorMarcher::size_record() {
   h.t.resize(samples);
   for (BladeSeries* series : {&h.h, &h.alpha, &h.lift, &h.moment}) {
     series->resize(samples, blades_);
+  }
+  if (friction_) {
+    for (BladeSeries* series : {&h.friction_lift, &h.friction_moment}) {
+      series->resize(samples, blades_);
+    }
   }
 }
 
@@ -315,6 +332,24 @@ void RotorMarcher::subtract_coupling(const VectorXcd& z) {
   residual_ -= correction_;
 }
 
+// residual += FFT_l(f), the friction forces on the blades at the stage's displacements with the
+// sliders held (theory.md (5.25)): the rotor is nonlinear, so they are evaluated in blade space.
+void RotorMarcher::add_friction(const VectorXcd& z) {
+  transform_.inverse(z.data(), blade_h_.data());
+  transform_.inverse(z.data() + nl_, blade_a_.data());
+  friction_->evaluate(blade_h_.data(), blade_a_.data());
+  transform_.forward(friction_->force_h().data(), correction_.data());
+  transform_.forward(friction_->force_a().data(), correction_.data() + nl_);
+  residual_ += correction_;
+}
+
+// The return map of every contact at the end of an internal step (theory.md (5.23)).
+void RotorMarcher::advance_friction() {
+  transform_.inverse(z_.data(), blade_h_.data());
+  transform_.inverse(z_.data() + nl_, blade_a_.data());
+  friction_->advance(blade_h_.data(), blade_a_.data(), step_ >= amplitude_from_);
+}
+
 // dz = [H', A', effective mass^-1 (forces - stiffness), lag inputs] at engine time s.
 void RotorMarcher::derivative(double s, const VectorXcd& z, Stage stage, VectorXcd& dz,
                               bool record_sample) {
@@ -348,6 +383,7 @@ void RotorMarcher::derivative(double s, const VectorXcd& z, Stage stage, VectorX
   residual_.tail(nl_) -= structure_.mean.stiffness(1, 1) * a;
   if (structure_.stiffness_mistuned) subtract_stiffness_mistuning(z);
   if (structure_.coupled) subtract_coupling(z);
+  if (friction_) add_friction(z);
   dz.head(2 * nl_) = z.segment(2 * nl_, 2 * nl_);
   mass_.solve(residual_.data(), dz.data() + 2 * nl_);
   if (record_sample) record(s, z, dz);
@@ -384,20 +420,25 @@ void RotorMarcher::internal_step(bool record_first_stage) {
 }
 
 void RotorMarcher::record(double s, const VectorXcd& z, const VectorXcd& dz) {
-  const double c = flow_.chord, u = flow_.velocity;
-  const double q = flow_.density * u * u * c;
+  const EngineUnits units(flow_);
   MarchHistories& out = result_.histories;
   const int row = sample_++;
-  out.t[row] = s * c / u;
+  out.t[row] = s / units.rate;
   transform_.inverse(z.data(), out.h.row(row).data());
-  out.h.row(row) *= c;
+  out.h.row(row) *= units.length;
   transform_.inverse(z.data() + nl_, out.alpha.row(row).data());
   for (int f = 0; f < 2; ++f) {
     wave_force_.head(nl_) =
         force(f) + added_mass_[f][0] * segment(dz, 2) + added_mass_[f][1] * segment(dz, 3);
     BladeSeries& series = f == 0 ? out.lift : out.moment;
     transform_.inverse(wave_force_.data(), series.row(row).data());
-    series.row(row) *= f == 0 ? q : q * c;
+    series.row(row) *= f == 0 ? units.lift : units.moment;
+  }
+  if (friction_) {
+    for (int n = 0; n < blades_; ++n) {
+      out.friction_lift(row, n) = units.lift * friction_->force_h()[n];
+      out.friction_moment(row, n) = units.moment * friction_->force_a()[n];
+    }
   }
 }
 
@@ -439,6 +480,7 @@ MarchResult RotorMarcher::run(const ProgressCallback& progress) {
       if (direct()) sum_history(step_);
       internal_step(sub == 0 && step % every == 0);
       ++step_;
+      if (friction_) advance_friction();
       if (direct()) store_inputs(step_, z_);
     }
   }
@@ -451,6 +493,12 @@ MarchResult RotorMarcher::run(const ProgressCallback& progress) {
   out.t.resize(sample_);
   for (BladeSeries* series : {&out.h, &out.alpha, &out.lift, &out.moment}) {
     series->conservativeResize(sample_, blades_);
+  }
+  if (friction_) {
+    for (BladeSeries* series : {&out.friction_lift, &out.friction_moment}) {
+      series->conservativeResize(sample_, blades_);
+    }
+    result_.friction = friction_->summary(flow_);
   }
   check_finite();
   summary.march_seconds =
@@ -470,12 +518,16 @@ std::vector<double> MarchHistories::of_blade(const BladeSeries& series, int blad
 long march_internal_steps(const std::vector<BladeProperties>& blades, const FlowConditions& flow,
                           const RotorAeroModel* model, const MarchOptions& options,
                           const std::optional<EngineOrderForcing>& forcing,
-                          const InterbladeCoupling& interblade) {
+                          const InterbladeCoupling& interblade, const FrictionDampers& friction) {
   validate(flow);
   double rate = 0.0;
   if (model != nullptr) {
-    rate = detail::fastest_rate(detail::RotorStructure(blades, flow, model->blades(), interblade),
-                                realise(*model, options.coupling, model->blades() / 2 + 1));
+    const int b = model->blades();
+    const Eigen::MatrixXd contacts =
+        friction.none() ? Eigen::MatrixXd()
+                        : detail::RotorFriction(friction, b, flow).stuck_stiffness();
+    rate = detail::fastest_rate(detail::RotorStructure(blades, flow, b, interblade),
+                                realise(*model, options.coupling, b / 2 + 1), contacts);
   }
   return static_cast<long>(options.steps) * detail::budgeted_substeps(rate, flow, options, forcing);
 }
@@ -483,9 +535,10 @@ long march_internal_steps(const std::vector<BladeProperties>& blades, const Flow
 MarchResult march(const std::vector<BladeProperties>& blades, const FlowConditions& flow,
                   const RotorAeroModel& model, const InitialConditions& initial,
                   const MarchOptions& options, const std::optional<EngineOrderForcing>& forcing,
-                  const ProgressCallback& progress, const InterbladeCoupling& interblade) {
+                  const ProgressCallback& progress, const InterbladeCoupling& interblade,
+                  const FrictionDampers& friction) {
   validate(options);
-  RotorMarcher marcher(blades, flow, model, initial, options, forcing, interblade);
+  RotorMarcher marcher(blades, flow, model, initial, options, forcing, interblade, friction);
   return marcher.run(progress);
 }
 

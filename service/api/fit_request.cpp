@@ -133,9 +133,7 @@ CascadeFitOptions read_fit_settings(const ObjectReader& request, bool& auto_pole
   settings.rational.poles = 2;
   settings.rational.damped_harmonic = compressible;
   if (request.has("fit")) {
-    const ObjectReader fit =
-        request.object("fit", {"poles", "tolerance", "k_max", "samples", "damped_harmonic",
-                               "damped_tolerance", "max_damped_poles", "min_damping_ratio"});
+    const ObjectReader fit = request.object("fit");
     require_all(
         {[&] {
            if (fit.has("poles") && fit.at("poles").is_string()) {
@@ -180,7 +178,7 @@ CascadeFitOptions read_fit_settings(const ObjectReader& request, bool& auto_pole
 }
 
 FitRequest read_fit_request(const nlohmann::json& body, const Limits& limits) {
-  const ObjectReader request(body, "", {"cascade", "blades", "ibpa_deg", "fit", "options"});
+  const ObjectReader request(body, "");
   FitRequest parsed;
   parsed.cascade = read_cascade(request);
   parsed.rotor = read_rotor(request, limits, true);

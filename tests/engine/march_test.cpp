@@ -259,5 +259,5 @@ TEST_CASE("inconsistent march input is rejected with a message", "[march]") {
   broken.ibpas[3].lift_h.a[1] += Complex(0.0, 0.1);
   CHECK_THROWS_WITH(march(blades, reference_flow(), broken, {}, MarchOptions{}),
                     "C_Lh at IBPA indices 1 and B - 1 are not complex conjugates (same mu, "
-                    "conjugate a)");
+                    "conjugate a and nu)");
 }
