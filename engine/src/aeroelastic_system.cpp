@@ -43,6 +43,94 @@ void add_coupling(const RotorStructure& structure, bool mistuning, AeroelasticSy
   }
 }
 
+// The mistuning of the blades as the coupling of the waves l and m through the pattern's
+// harmonic q = l - m.
+void add_mistuning(const RotorStructure& structure, int blades, AeroelasticSystem& system) {
+  const int waves = system.waves();
+  const std::vector<int>& ibpas = system.ibpas;
+  std::vector<Eigen::Matrix2cd> mass_harmonics, stiffness_harmonics;
+  for (int q = 0; q < blades; ++q) {
+    mass_harmonics.push_back(mistuning_harmonic(structure.mass_deviation, q));
+    stiffness_harmonics.push_back(mistuning_harmonic(structure.stiffness_deviation, q));
+  }
+  for (int w = 0; w < waves; ++w) {
+    for (int v = 0; v < waves; ++v) {
+      const int q = ((ibpas[w] - ibpas[v]) % blades + blades) % blades;
+      system.mass.block<2, 2>(2 * w, 2 * v) += mass_harmonics[q];
+      system.stiffness_force.block<2, 2>(2 * w, 2 * v) -= stiffness_harmonics[q];
+    }
+  }
+}
+
+// The structure's matrices of `system`: the aerodynamic added mass and gains of each wave's block
+// taken out again.
+void keep_structure_alone(const AeroStateSpace& aero, AeroelasticSystem& system) {
+  system.structure_mass = system.mass;
+  system.structure_stiffness_force = system.stiffness_force;
+  system.structure_damping_force = system.damping_force;
+  for (int w = 0; w < system.waves(); ++w) {
+    const int l = system.ibpas[w];
+    system.structure_mass.block<2, 2>(2 * w, 2 * w) += aero.added_mass[l];
+    system.structure_stiffness_force.block<2, 2>(2 * w, 2 * w) -= aero.position_gain[l];
+    system.structure_damping_force.block<2, 2>(2 * w, 2 * w) -= aero.velocity_gain[l];
+  }
+}
+
+// The 4 W eigenvalues of structure_mass X'' = structure_stiffness_force X +
+// structure_damping_force X'.
+Eigen::VectorXcd in_vacuum_eigenvalues(const AeroelasticSystem& system) {
+  const int n = 2 * system.waves();
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu = system.structure_mass.partialPivLu();
+  Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(2 * n, 2 * n);
+  a.topRightCorner(n, n).setIdentity();
+  a.bottomLeftCorner(n, n) = lu.solve(system.structure_stiffness_force);
+  a.bottomRightCorner(n, n) = lu.solve(system.structure_damping_force);
+  return Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(a, false).eigenvalues();
+}
+
+// The 4 W eigenvalues of largest share.
+std::vector<bool> largest_shares(const Eigensystem& eigen, int count) {
+  const int size = static_cast<int>(eigen.eigenvalues.size());
+  std::vector<int> order(size);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int i, int j) { return eigen.share[i] > eigen.share[j]; });
+  std::vector<bool> structural(size, false);
+  for (int k = 0; k < std::min(count, size); ++k) structural[order[k]] = true;
+  return structural;
+}
+
+// Each in-vacuum eigenvalue's nearest (relative distance) of share >= kBladeModeShare, nearest
+// pairs first, one to one.
+std::vector<bool> continued_in_vacuum(const Eigen::VectorXcd& in_vacuum, const Eigensystem& eigen) {
+  struct Pair {
+    double distance;
+    int vacuum, mode;
+  };
+  std::vector<Pair> pairs;
+  for (int v = 0; v < in_vacuum.size(); ++v) {
+    for (int k = 0; k < eigen.eigenvalues.size(); ++k) {
+      if (eigen.share[k] < kBladeModeShare) continue;
+      pairs.push_back(
+          {std::abs(eigen.eigenvalues[k] - in_vacuum[v]) / std::abs(in_vacuum[v]), v, k});
+    }
+  }
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
+  std::vector<bool> matched(in_vacuum.size(), false), structural(eigen.eigenvalues.size(), false);
+  for (const Pair& pair : pairs) {
+    if (matched[pair.vacuum] || structural[pair.mode]) continue;
+    matched[pair.vacuum] = structural[pair.mode] = true;
+  }
+  return structural;
+}
+
+bool has_damped_harmonic_lags(const AeroelasticSystem& system) {
+  return std::any_of(system.lags.begin(), system.lags.end(), [](const AeroelasticSystem::Lag& lag) {
+    return lag.decay_rate.imag() != 0.0;
+  });
+}
+
 }  // namespace
 
 AeroelasticSystem assemble(const RotorStructure& structure, const AeroStateSpace& aero,
@@ -89,19 +177,8 @@ AeroelasticSystem assemble(const RotorStructure& structure, const AeroStateSpace
     }
   }
   if (structure.coupled) add_coupling(structure, mistuning, system);
-  if (!mistuning || !structure.mistuned()) return system;
-  std::vector<Eigen::Matrix2cd> mass_harmonics, stiffness_harmonics;
-  for (int q = 0; q < blades; ++q) {
-    mass_harmonics.push_back(mistuning_harmonic(structure.mass_deviation, q));
-    stiffness_harmonics.push_back(mistuning_harmonic(structure.stiffness_deviation, q));
-  }
-  for (int w = 0; w < waves; ++w) {
-    for (int v = 0; v < waves; ++v) {
-      const int q = ((ibpas[w] - ibpas[v]) % blades + blades) % blades;
-      system.mass.block<2, 2>(2 * w, 2 * v) += mass_harmonics[q];
-      system.stiffness_force.block<2, 2>(2 * w, 2 * v) -= stiffness_harmonics[q];
-    }
-  }
+  if (mistuning && structure.mistuned()) add_mistuning(structure, blades, system);
+  keep_structure_alone(aero, system);
   return system;
 }
 
@@ -175,13 +252,9 @@ Eigensystem solve(const AeroelasticSystem& system) {
   for (int k = 0; k < size; ++k) {
     eigen.share.push_back(structural_share(system, eigen.eigenvectors.col(k)));
   }
-  std::vector<int> order(size);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int i, int j) { return eigen.share[i] > eigen.share[j]; });
-  eigen.structural.assign(size, false);
-  const int structural = 4 * system.waves();
-  for (int k = 0; k < std::min(structural, size); ++k) eigen.structural[order[k]] = true;
+  eigen.structural = has_damped_harmonic_lags(system)
+                         ? continued_in_vacuum(in_vacuum_eigenvalues(system), eigen)
+                         : largest_shares(eigen, 4 * system.waves());
   return eigen;
 }
 

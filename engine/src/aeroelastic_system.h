@@ -36,6 +36,9 @@ struct AeroelasticSystem {
   std::vector<Lag> lags;
   std::vector<double> scale;     // per state, to a common velocity (structural share)
   std::vector<bool> structural;  // per state: H, A, H', A'
+  // The same three matrices of the structure alone (no added mass, gains or lags): its
+  // eigenvalues, in vacuum, tell the blade modes from the lag roots.
+  Eigen::MatrixXcd structure_mass, structure_stiffness_force, structure_damping_force;
 
   int waves() const { return static_cast<int>(ibpas.size()); }
 };
@@ -58,8 +61,19 @@ Eigen::MatrixXcd state_matrix(const AeroelasticSystem& system);
 // The share of an eigenvector in the blade states, with the states scaled to a common velocity.
 double structural_share(const AeroelasticSystem& system, const Eigen::VectorXcd& eigenvector);
 
-// Every eigenvalue and eigenvector of the dense system (cost O(size^3)). The 4 W eigenvalues of
-// largest structural share are the blade modes, the others the roots of the lag states.
+// The share in the blade states below which an eigenvector is a root of the lag states, not a
+// blade mode. Blade modes need not be blade-dominated: a 24-blade mistuned rotor on fitted
+// cascade aerodynamics has blade modes of share 0.42 and lag roots of share below 0.01.
+inline constexpr double kBladeModeShare = 0.1;
+
+// Every eigenvalue and eigenvector of the dense system (cost O(size^3)), and which 4 W of them are
+// the blade modes, the others being roots of the lag states. With real lags only (their roots
+// are real), the blade modes are those of largest structural share. With damped-harmonic lags
+// the share does not tell: the structure on the stiffness of many lags has fast modes (1 kHz
+// against blade modes near 100 Hz; or at 160 Hz with damping ratio 0.9) of share 0.6-0.9 where
+// the blade modes have 0.4. There each in-vacuum eigenvalue takes its nearest eigenvalue
+// (relative distance) of share >= kBladeModeShare, nearest pairs first, one to one: the blade
+// modes are those that continue the in-vacuum ones.
 struct Eigensystem {
   Eigen::VectorXcd eigenvalues;  // engine units
   Eigen::MatrixXcd eigenvectors;

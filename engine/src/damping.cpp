@@ -74,29 +74,49 @@ std::optional<double> torsion_decay_time(Complex moment_alpha, double inertia_el
                            (flow.density * u * u * c * c * moment_alpha.imag()));
 }
 
+namespace {
+
+// The single-DOF flutter equation of section 9 with the coefficient value C given:
+//   bending: m p^2 - rho U c C p + K_h = 0,   torsion: I p^2 + K_a - rho U^2 c^2 C = 0.
+struct SingleDofEquation {
+  bool bending;
+  double inertia, stiffness;  // m or I about the elastic axis; K_h or K_a
+  double rho, u, c;
+
+  SingleDofEquation(SingleDof dof, const BladeProperties& blade, const FlowConditions& flow)
+      : bending(dof == SingleDof::bending),
+        inertia(bending ? blade.mass : inertia_about_elastic_axis(blade)),
+        stiffness(bending ? blade.bending_stiffness : blade.torsion_stiffness),
+        rho(flow.density),
+        u(flow.velocity),
+        c(flow.chord) {}
+
+  // The root of positive frequency of a p^2 + b p + k = 0.
+  Complex root(Complex coefficient) const {
+    const Complex b = bending ? -rho * u * c * coefficient : Complex(0.0);
+    const Complex k = bending ? Complex(stiffness) : stiffness - rho * u * u * c * c * coefficient;
+    const Complex root = std::sqrt(b * b - 4.0 * inertia * k);
+    return std::max((-b + root) / (2.0 * inertia), (-b - root) / (2.0 * inertia),
+                    [](Complex x, Complex y) { return x.imag() < y.imag(); });
+  }
+};
+
+constexpr int kMaxIterations = 100;
+
+}  // namespace
+
 InAirDecay in_air_decay_time(SingleDof dof, const std::function<Complex(double k)>& coefficient,
                              const BladeProperties& blade, const FlowConditions& flow) {
   validate(blade);
   validate(flow);
-  const double rho = flow.density, u = flow.velocity, c = flow.chord;
-  const bool bending = dof == SingleDof::bending;
-  const double inertia = bending ? blade.mass : inertia_about_elastic_axis(blade);
-  const double stiffness = bending ? blade.bending_stiffness : blade.torsion_stiffness;
-  constexpr int kMaxIterations = 100;
+  const SingleDofEquation equation(dof, blade, flow);
   InAirDecay result;
-  result.omega = std::sqrt(stiffness / inertia);
+  result.omega = std::sqrt(equation.stiffness / equation.inertia);
   Complex coefficient_at_omega;
   while (result.iterations < kMaxIterations) {
-    coefficient_at_omega = coefficient(result.omega * c / u);
+    coefficient_at_omega = coefficient(result.omega * equation.c / equation.u);
     ++result.iterations;
-    // The root of positive frequency of a p^2 + b p + k = 0.
-    const Complex b = bending ? -rho * u * c * coefficient_at_omega : Complex(0.0);
-    const Complex k =
-        bending ? Complex(stiffness) : stiffness - rho * u * u * c * c * coefficient_at_omega;
-    const Complex root = std::sqrt(b * b - 4.0 * inertia * k);
-    const Complex p = std::max((-b + root) / (2.0 * inertia), (-b - root) / (2.0 * inertia),
-                               [](Complex x, Complex y) { return x.imag() < y.imag(); });
-    const double next = p.imag();
+    const double next = equation.root(coefficient_at_omega).imag();
     if (!(next > 0.0) || !std::isfinite(next)) return result;
     const bool settled = std::abs(next - result.omega) <= 1e-12 * next;
     result.omega = next;
@@ -106,9 +126,46 @@ InAirDecay in_air_decay_time(SingleDof dof, const std::function<Complex(double k
     }
   }
   if (!result.converged) return result;
-  result.decay_time = bending
-                          ? bending_decay_time(coefficient_at_omega, blade.mass, flow)
-                          : torsion_decay_time(coefficient_at_omega, inertia, result.omega, flow);
+  result.decay_time = equation.bending ? bending_decay_time(coefficient_at_omega, blade.mass, flow)
+                                       : torsion_decay_time(coefficient_at_omega, equation.inertia,
+                                                            result.omega, flow);
+  return result;
+}
+
+InAirDecay complex_frequency_decay_time(SingleDof dof,
+                                        const std::function<Complex(double k)>& coefficient,
+                                        const BladeProperties& blade, const FlowConditions& flow,
+                                        double step) {
+  validate(blade);
+  validate(flow);
+  if (!(step > 0.0)) throw std::invalid_argument("the difference step must be > 0");
+  const SingleDofEquation equation(dof, blade, flow);
+  InAirDecay result;
+  Complex p(0.0, std::sqrt(equation.stiffness / equation.inertia));
+  while (result.iterations < kMaxIterations) {
+    // k + j g = -j p c / U: the reduced frequency of the decaying motion exp(p t), reached from
+    // the centre m of the difference stencil (m = k, or m = step near k = 0) by delta.
+    const double k = p.imag() * equation.c / equation.u;
+    const double centre_k = std::max(k, step);
+    const Complex delta(k - centre_k, -p.real() * equation.c / equation.u);
+    const Complex lower = coefficient(centre_k - step), centre = coefficient(centre_k),
+                  upper = coefficient(centre_k + step);
+    result.iterations += 3;
+    // C(m + delta) = C(m) + delta C'(m) + delta^2 C''(m) / 2.
+    const Complex slope = (upper - lower) / (2.0 * step);
+    const Complex curvature = (upper - 2.0 * centre + lower) / (step * step);
+    const Complex continued = centre + delta * slope + 0.5 * delta * delta * curvature;
+    const Complex next = equation.root(continued);
+    if (!(next.imag() > 0.0) || !std::isfinite(std::abs(next))) return result;
+    const bool settled = std::abs(next - p) <= 1e-12 * std::abs(next);
+    p = next;
+    if (settled) {
+      result.converged = true;
+      break;
+    }
+  }
+  result.omega = p.imag();
+  if (result.converged && p.real() < 0.0) result.decay_time = -1.0 / p.real();
   return result;
 }
 

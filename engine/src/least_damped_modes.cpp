@@ -79,12 +79,6 @@ class ShiftInvert {
   Eigen::PartialPivLU<MatrixXcd> lu_;
 };
 
-// The share in the blade states above which a converged eigenvector is a blade mode, below which
-// a root of the lag states. The two are far apart but blade modes need not be blade-dominated: a
-// 24-blade mistuned rotor on fitted cascade aerodynamics has blade modes of share 0.42 and lag
-// roots of share below 0.01.
-constexpr double kLeastStructuralShare = 0.1;
-
 // The frequency [U/c] of the mean blade's least-damped tuned mode, over every phase angle.
 double least_damped_tuned_frequency(const detail::RotorStructure& structure,
                                     const AeroStateSpace& aero, const FlowConditions& flow) {
@@ -181,7 +175,7 @@ LeastDampedModes least_damped_modes(const std::vector<BladeProperties>& blades,
       if (!converged || lambda.imag() <= 0.0) continue;
       const VectorXcd z = basis.leftCols(m) * y;
       const double share = detail::structural_share(system, z);
-      if (share < kLeastStructuralShare) continue;  // a root of the lag states
+      if (share < detail::kBladeModeShare) continue;  // a root of the lag states
       modes.emplace_back(detail::mode_of(lambda, share, flow), z);
     }
     std::sort(modes.begin(), modes.end(), [](const auto& a, const auto& c) {

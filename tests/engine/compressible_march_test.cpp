@@ -1,13 +1,15 @@
-// The reference rotor at M = 0.5 and 0.7 in the time domain: damped-harmonic fits of the
+// The reference rotor at M = 0.3, 0.5 and 0.7 in the time domain: damped-harmonic fits of the
 // compressible coefficients (computed here by the compressible solver) meet 2 %, and the marched
-// decay times agree with the eigenvalues and with the frequency-domain p-k estimate (bending).
-// Cost: about 1.5 s of CPU per Mach number, nearly all of it the 42 coefficient rows (two phase
-// angles x 21 frequencies, the band |k| <= 10 sampled every 0.5: a coarse band, chosen so that
+// decay times agree with the eigenvalues and with the flutter equation solved at complex
+// frequency from the solver's coefficients (theory.md (9.7)), in phase and in antiphase.
+// Cost: about 1.5 s of CPU per Mach number, nearly all of it the coefficients (two phase angles x
+// 21 frequencies for the fit, the band |k| <= 10 sampled every 0.5: a coarse band, chosen so that
 // the test stays cheap; docs/validation.md gives the 101-sample figures).
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "aero_test_models.h"
+#include "compressible_solver.h"
 #include "indicial/cascade_fit.h"
 #include "indicial/damping.h"
 #include "indicial/march.h"
@@ -16,9 +18,9 @@
 using namespace indicial;
 using namespace indicial::test;
 
-TEST_CASE("the reference rotor at M = 0.5 and 0.7 marches with damped-harmonic fits",
+TEST_CASE("the reference rotor at M = 0.3, 0.5 and 0.7 marches with damped-harmonic fits",
           "[compressible_fit][damping]") {
-  const double mach = GENERATE(0.5, 0.7);
+  const double mach = GENERATE(0.3, 0.5, 0.7);
   const Cascade cascade{30.0 * kPi / 180.0, 1.0, 0.0, mach};  // s/c 1, stagger 30, pivot at LE
   const int blades = 2;                                       // IBPA 0 and 180 deg
   CascadeFitOptions options;
@@ -47,34 +49,41 @@ TEST_CASE("the reference rotor at M = 0.5 and 0.7 marches with damped-harmonic f
   settings.steps = 1700;
   settings.end_time = 0.1;
   settings.coupling = false;
-  // Blades in antiphase (IBPA 180 deg), coupling off, late in a 0.1 s record. (In phase, and
-  // for torsion at M = 0.7, the dominant-mode choice of eigen_decay_times picks a fast
-  // aero-structural mode of the many lag states instead: not compared here.)
-  for (bool bending : {true, false}) {
-    if (!bending && mach > 0.6) continue;
-    InitialConditions initial;
-    for (int n = 0; n < blades; ++n) {
-      const double sign = n % 2 == 1 ? -1.0 : 1.0;
-      initial.h.push_back(sign * (bending ? 0.002 : 0.0));
-      initial.alpha.push_back(sign * (bending ? 0.0 : 2.0 * kPi / 180.0));
-    }
-    const MarchHistories result = march(properties, flow, model, initial, settings).histories;
-    const auto eigen = eigen_decay_times(properties, flow, model, initial, /*coupling=*/false);
-    const auto marched = decay_time_from_peaks(
-        result.t, MarchHistories::of_blade(bending ? result.h : result.alpha, 0));
-    const auto exact = bending ? eigen[0].bending : eigen[0].torsion;
-    INFO("M " << mach << (bending ? " bending" : " torsion"));
-    REQUIRE(marched);
-    REQUIRE(exact);
-    CHECK(*marched == Approx(*exact).epsilon(1e-3));
-    if (bending) {
-      // The p-k estimate from the fitted C_Lh at the in-air frequency (torsion: 7 % at
-      // M = 0.5, the first-order formula's own error at a damping ratio of 0.13).
-      const InAirDecay in_air = in_air_decay_time(
-          SingleDof::bending, [&](double k) { return evaluate(model.ibpas[1].lift_h, k); },
+  for (int l = 0; l < blades; ++l) {
+    const CompressibleSolver solver(cascade, model.ibpas[l].ibpa, 24);
+    for (bool bending : {true, false}) {
+      // In antiphase at M = 0.7 the torsion record is not one mode: a lightly damped mode of the
+      // fitted aerodynamics near the first cut-on (200 Hz, damping ratio 0.023) outlives the
+      // blade's torsion mode (136 Hz, 0.15) and sets the late peaks (docs/validation.md).
+      if (!bending && l == 1 && mach > 0.6) continue;
+      InitialConditions initial;
+      for (int n = 0; n < blades; ++n) {
+        const double sign = l == 1 && n % 2 == 1 ? -1.0 : 1.0;
+        initial.h.push_back(sign * (bending ? 0.002 : 0.0));
+        initial.alpha.push_back(sign * (bending ? 0.0 : 2.0 * kPi / 180.0));
+      }
+      const MarchHistories result = march(properties, flow, model, initial, settings).histories;
+      const auto eigen = eigen_decay_times(properties, flow, model, initial, /*coupling=*/false);
+      const auto marched = decay_time_from_peaks(
+          result.t, MarchHistories::of_blade(bending ? result.h : result.alpha, 0));
+      const auto exact = bending ? eigen[0].bending : eigen[0].torsion;
+      const InAirDecay frequency_domain = complex_frequency_decay_time(
+          bending ? SingleDof::bending : SingleDof::torsion,
+          [&](double k) {
+            const UnsteadyCoefficients c = solver.at(k);
+            return bending ? c.lift_h : c.moment_alpha;
+          },
           reference_blade(), flow);
-      REQUIRE(in_air.decay_time);
-      CHECK(*in_air.decay_time == Approx(*exact).epsilon(0.02));
+      INFO("M " << mach << " IBPA " << 180 * l << (bending ? " bending" : " torsion"));
+      REQUIRE(marched);
+      REQUIRE(exact);
+      REQUIRE(frequency_domain.decay_time);
+      CHECK(*marched == Approx(*exact).epsilon(1e-3));
+      // In phase, the torsion damping (Im C_Ma near k = 0.9) is a small part of C_Ma, whose fit
+      // error is relative to max |C| over the band: there the fitted rotor's torsion decay is
+      // 2.7 % (M = 0.5) and 2.5 % (M = 0.7) from the solver's (docs/validation.md).
+      const double tolerance = !bending && l == 0 && mach > 0.4 ? 0.03 : 0.02;
+      CHECK(*frequency_domain.decay_time == Approx(*exact).epsilon(tolerance));
     }
   }
 }

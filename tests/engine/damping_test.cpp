@@ -95,3 +95,34 @@ TEST_CASE("the frequency-domain bending decay time is a first-order estimate of 
   CHECK(*estimate == Approx(*times[0].bending).epsilon(0.02));
   CHECK(*estimate != Approx(*times[0].bending).epsilon(1e-4));
 }
+
+TEST_CASE("the flutter equation at complex frequency agrees with the eigenvalues", "[damping]") {
+  // theory.md (9.3): the coefficient continued off the real axis by its Taylor series. The
+  // Jones-Theodorsen model is a rational function, so its eigenvalues are the exact roots of the
+  // same flutter equation; a light blade (a quarter of the reference inertia) decays strongly.
+  BladeProperties blade = reference_blade();
+  blade.mass /= 4.0;
+  blade.inertia /= 4.0;
+  const FlowConditions flow = reference_flow();
+  const auto exact = eigen_decay_times({blade}, flow, rotor_model(1, jones_model),
+                                       {{0.002}, {0.03}, {}, {}}, false)[0];
+  REQUIRE(exact.bending);
+  REQUIRE(exact.torsion);
+  const InAirDecay bending =
+      complex_frequency_decay_time(SingleDof::bending, jones_lift_h, blade, flow);
+  const InAirDecay torsion =
+      complex_frequency_decay_time(SingleDof::torsion, jones_moment_alpha, blade, flow);
+  REQUIRE(bending.decay_time);
+  REQUIRE(torsion.decay_time);
+  CHECK(*bending.decay_time == Approx(*exact.bending).epsilon(1e-4));
+  CHECK(*torsion.decay_time == Approx(*exact.torsion).epsilon(1e-4));
+  // The first-order estimate, read at the real in-air frequency, is off by more.
+  const InAirDecay first_order =
+      in_air_decay_time(SingleDof::torsion, jones_moment_alpha, blade, flow);
+  REQUIRE(first_order.decay_time);
+  CHECK(std::abs(*first_order.decay_time / *exact.torsion - 1.0) >
+        10.0 * std::abs(*torsion.decay_time / *exact.torsion - 1.0));
+  CHECK_THROWS_AS(complex_frequency_decay_time(SingleDof::torsion, jones_moment_alpha, blade,
+                                               flow, 0.0),
+                  std::invalid_argument);
+}
