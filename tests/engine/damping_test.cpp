@@ -122,7 +122,7 @@ TEST_CASE("the flutter equation at complex frequency agrees with the eigenvalues
   REQUIRE(first_order.decay_time);
   CHECK(std::abs(*first_order.decay_time / *exact.torsion - 1.0) >
         10.0 * std::abs(*torsion.decay_time / *exact.torsion - 1.0));
-  CHECK_THROWS_AS(complex_frequency_decay_time(SingleDof::torsion, jones_moment_alpha, blade,
-                                               flow, 0.0),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(
+      complex_frequency_decay_time(SingleDof::torsion, jones_moment_alpha, blade, flow, 0.0),
+      std::invalid_argument);
 }
