@@ -58,7 +58,7 @@ TEST_CASE("mach outside 0 <= M < 1 is refused at /cascade/mach", "[mach]") {
         }) == "/cascade/mach");
 }
 
-TEST_CASE("fits at mach > 0 take damped-harmonic terms; at mach 0 they stay real-lag fits",
+TEST_CASE("fits at mach > 0 take damped-harmonic terms, at mach 0 they stay real-lag fits",
           "[mach]") {
   const Limits limits;
   const FitRequest compressible = read_fit_request(with_mach(fit_request(), 0.5), limits);
