@@ -112,9 +112,12 @@ DecayRates relocate(const DecayRates& rates, const Eigen::VectorXcd& p, const Ei
     for (int t = 0; t < polynomial_terms; ++t) system(n, poles + t) = polynomial_term(p(n), t);
   }
   system.rightCols(poles) = -(f.asDiagonal() * basis);
+  const Eigen::VectorXd w = sample_weights(f);
+  system = w.cast<Complex>().asDiagonal() * system;
+  const Eigen::VectorXcd weighted = w.cast<Complex>().cwiseProduct(f);
   DecayRates relocated;
   if (real_function) {
-    const Eigen::VectorXd w = real_sigma_weights(system, f, poles);
+    const Eigen::VectorXd w = real_sigma_weights(system, weighted, poles);
     Eigen::MatrixXd a = Eigen::MatrixXd::Zero(poles, poles);
     Eigen::VectorXd b = Eigen::VectorXd::Zero(poles);
     int i = 0;
@@ -140,7 +143,7 @@ DecayRates relocate(const DecayRates& rates, const Eigen::VectorXcd& p, const Ei
     }
     std::sort(relocated.mu.begin(), relocated.mu.end());
   } else {
-    const Eigen::VectorXcd w = complex_sigma_weights(system, f, poles);
+    const Eigen::VectorXcd w = complex_sigma_weights(system, weighted, poles);
     Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(poles, poles);
     for (int j = 0; j < poles; ++j) a(j, j) = -rates.nu[j];
     const Eigen::VectorXcd zeros = Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(
@@ -154,6 +157,13 @@ DecayRates relocate(const DecayRates& rates, const Eigen::VectorXcd& p, const Ei
 }
 
 }  // namespace
+
+Eigen::VectorXd sample_weights(const Eigen::VectorXcd& f) {
+  const double smallest = kSampleWeightFloor * f.cwiseAbs().maxCoeff();
+  Eigen::VectorXd w(f.size());
+  for (Eigen::Index n = 0; n < f.size(); ++n) w(n) = 1.0 / std::max(std::abs(f(n)), smallest);
+  return w;
+}
 
 std::vector<DecayRates> relocated_decay_rates(const Eigen::VectorXcd& p,
                                               const Eigen::VectorXcd& values, int polynomial_terms,

@@ -79,11 +79,7 @@ TEST_CASE("the reference rotor at M = 0.3, 0.5 and 0.7 marches with damped-harmo
       REQUIRE(exact);
       REQUIRE(frequency_domain.decay_time);
       CHECK(*marched == Approx(*exact).epsilon(1e-3));
-      // In phase, the torsion damping (Im C_Ma near k = 0.9) is a small part of C_Ma, whose fit
-      // error is relative to max |C| over the band: there the fitted rotor's torsion decay is
-      // 2.7 % (M = 0.5) and 2.5 % (M = 0.7) from the solver's (docs/validation.md).
-      const double tolerance = !bending && l == 0 && mach > 0.4 ? 0.03 : 0.02;
-      CHECK(*frequency_domain.decay_time == Approx(*exact).epsilon(tolerance));
+      CHECK(*frequency_domain.decay_time == Approx(*exact).epsilon(0.02));
     }
   }
 }
