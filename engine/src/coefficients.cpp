@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 #include <string>
 
 #include "cascade_kernel.h"
@@ -64,6 +65,11 @@ int resolved_terms(const Cascade& cascade, const CoefficientOptions& options) {
 }
 
 const Cascade& checked(const Cascade& cascade, double max_reduced_frequency) {
+  if (cascade.mach != 0.0) {
+    throw std::invalid_argument(
+        "the incompressible coefficient solver needs mach = 0 (coefficient_table and "
+        "cascade_coefficients take any mach)");
+  }
   check_coefficient_envelope(cascade, max_reduced_frequency);
   return cascade;
 }

@@ -407,7 +407,11 @@ FlutterAnalysis flutter_analysis(const BladeProperties& blade, const RotorAeroMo
   const std::vector<BladeProperties> blades(std::max(model.blades(), 1), blade);
   WaveSolver solver(blades, model, options);
   FlutterAnalysis analysis = analyse(solver, model, options, false);
-  if (analysis.flutter && check) {
+  if (analysis.flutter && check && check->cascade.mach > 0.0) {
+    analysis.warnings.push_back(
+        "the fit-free determinant check solves at complex frequency, which the compressible "
+        "solver does not: no check at mach > 0");
+  } else if (analysis.flutter && check) {
     FlutterPoint& point = *analysis.flutter;
     const FlutterDeterminantCheck result =
         flutter_determinant_check(blade, solver.flow_at(point.velocity), model, point.ibpa_index,

@@ -71,11 +71,16 @@ FrequencyDomainDecay frequency_domain_decay(const JobRequest& job, SingleDof dof
   const double ibpa = 2.0 * kPi * *wave / blades;
   const Cascade& cascade = job.rotor.cascade.geometry;
   const double k_vacuum = omega * job.flow.chord / job.flow.velocity;
-  const CoefficientSolver solver(cascade, ibpa, 2.0 * k_vacuum + 1.0);
+  // The incompressible solver is set up once for every k; at mach > 0 each k is a table row.
+  const std::optional<CoefficientSolver> solver =
+      cascade.mach == 0.0
+          ? std::make_optional<CoefficientSolver>(cascade, ibpa, 2.0 * k_vacuum + 1.0)
+          : std::nullopt;
   const InAirDecay decay = in_air_decay_time(
       dof,
       [&](double k) {
-        const UnsteadyCoefficients c = solver.at(k);
+        const UnsteadyCoefficients c =
+            solver ? solver->at(k) : cascade_coefficients(cascade, ibpa, k);
         return bending ? c.lift_h : c.moment_alpha;
       },
       blade, job.flow);

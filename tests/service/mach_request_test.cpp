@@ -8,7 +8,11 @@
 #include "app_fixture.h"
 #include "coefficients_request.h"
 #include "fit_request.h"
+#include "indicial/coefficients.h"
+#include "indicial/damping.h"
+#include "job_request.h"
 
+using namespace indicial;
 using namespace indicial::service;
 using namespace indicial::service::testing;
 
@@ -132,4 +136,39 @@ TEST_CASE("a fit at mach > 0 is bounded by the compressible row limit", "[mach]"
   CHECK(refused_at([&] { read_fit_request(with_mach(fit_request(), 0.5), limits); }) ==
         "/fit/samples");
   CHECK(refused_at([&] { read_fit_request(fit_request(), limits); }) == "none");
+}
+
+TEST_CASE("a job at mach > 0 reads its frequency-domain decay from the compressible coefficients",
+          "[mach]") {
+  // Two blades in antiphase, torsion alone, coupling off: the summary's first-order estimate
+  // (theory.md (9.3)) is that of the compressible coefficients, which differ from the
+  // incompressible ones by 14 % at M = 0.5.
+  Json job = job_request();
+  job["cascade"]["mach"] = 0.5;
+  job["blades"] = 2;
+  job["fit"] = {{"samples", 41}};
+  job.erase("mistuning");
+  job["initial"] = {{"alpha_deg", {2.0, -2.0}}};
+  job["time"] = {{"end", 0.05}, {"steps", 850}};
+  job["aero"]["coupling"] = false;
+  const auto result = job_result_document(job, Limits{}, nullptr, nullptr);
+  REQUIRE(result);
+  const Json& blade = (*result)["summary"]["blades"][0];
+  REQUIRE(blade["tau_alpha_frequency_domain"].is_number());
+  const double reported = blade["tau_alpha_frequency_domain"];
+  const BladeProperties properties{0.864, 0.000462, 0.0, 394600.0, 211.0};
+  const FlowConditions flow{1.225, 75.0, 0.1};
+  const auto estimate = [&](double mach) {
+    const Cascade cascade{30.0 * kPi / 180.0, 1.0, 0.0, mach};
+    return in_air_decay_time(
+               SingleDof::torsion,
+               [&](double k) { return cascade_coefficients(cascade, kPi, k).moment_alpha; },
+               properties, flow)
+        .decay_time.value();
+  };
+  CHECK(reported == Approx(estimate(0.5)).epsilon(1e-12));
+  CHECK(std::abs(reported / estimate(0.0) - 1.0) > 0.05);
+  // The march itself agrees with the eigenvalue.
+  CHECK(blade["tau_alpha"].get<double>() ==
+        Approx(blade["tau_alpha_eigen"].get<double>()).epsilon(1e-3));
 }

@@ -66,7 +66,8 @@ class OwnWake;
 // The solver of one cascade at one interblade phase angle; its setup is shared by all k.
 class CoefficientSolver {
  public:
-  // Throws InputError for a cascade or frequency outside the validity envelope.
+  // Throws InputError for a cascade or frequency outside the validity envelope, and
+  // std::invalid_argument for a cascade with mach > 0 (this is the incompressible solver).
   CoefficientSolver(const Cascade& cascade, double ibpa, double max_reduced_frequency,
                     const CoefficientOptions& options = {});
   ~CoefficientSolver();
