@@ -165,7 +165,7 @@ CascadeFitOptions read_fit_settings(const ObjectReader& request, bool& auto_pole
                    fit.pointer_to("damped_tolerance"), "must be > 0 and <= 1");
          },
          [&] {
-           settings.rational.max_damped_poles = fit.integer_or("max_damped_poles", 40, 2, 60);
+           settings.rational.max_damped_poles = fit.integer_or("max_damped_poles", 48, 2, 60);
          },
          [&] {
            settings.rational.min_damping_ratio = fit.number_or("min_damping_ratio", 0.05);

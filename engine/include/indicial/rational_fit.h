@@ -46,7 +46,7 @@ struct RationalFitOptions {
   // damped_tolerance or max_damped_poles is reached.
   bool damped_harmonic = false;
   double damped_tolerance = 0.02;   // target max error (relative per sample, RationalFit)
-  int max_damped_poles = 40;        // the most poles (real and complex) of such a fit
+  int max_damped_poles = 48;        // the most poles (real and complex) of such a fit
   double min_damping_ratio = 0.05;  // Re nu >= this * |nu|: every complex term decays
   int relocations = 20;             // vector-fitting pole relocations per order
 };
