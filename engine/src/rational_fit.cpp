@@ -76,16 +76,6 @@ void measure_error(const Eigen::MatrixXcd& design, const Eigen::VectorXcd& value
   fit.rms_error = std::sqrt(error.squaredNorm() / static_cast<double>(error.size())) / reference;
 }
 
-// The errors of the fit with coefficients fit.a, each relative to its sample's weight (the
-// weights of detail::sample_weights).
-void measure_weighted_error(const Eigen::MatrixXcd& design, const Eigen::VectorXcd& values,
-                            const Eigen::VectorXd& weights, RationalFit& fit) {
-  const Eigen::VectorXcd a = Eigen::Map<const Eigen::VectorXcd>(fit.a.data(), fit.a.size());
-  const Eigen::VectorXd error = (design * a - values).cwiseAbs().cwiseProduct(weights);
-  fit.max_error = error.maxCoeff();
-  fit.rms_error = std::sqrt(error.squaredNorm() / static_cast<double>(error.size()));
-}
-
 struct Coefficients {
   std::vector<Complex> a;
   double condition_number = 0.0;
@@ -173,7 +163,7 @@ RationalFit fit_with_decay_rates(CoefficientForm form, const Eigen::VectorXcd& p
     }
   }
   fit.condition_number = coefficients.condition_number;
-  measure_weighted_error(design, values, w.real(), fit);
+  measure_error(design, values, fit);
   fit.meets_tolerance = fit.max_error <= options.damped_tolerance;
   return fit;
 }

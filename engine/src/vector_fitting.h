@@ -17,10 +17,10 @@ struct DecayRates {
   std::vector<Complex> nu;
 };
 
-// Per sample 1 / max(|f_n|, kSampleWeightFloor max |f|): errors weighted so are relative to each
-// sample's own magnitude. Unweighted, the least squares would fit the large added-mass values at
-// high k and leave the small damping part at the blade frequencies (Im C_Ma near k = 0.9) a few
-// percent off, and with it the torsion damping of the rotor.
+// Per sample 1 / max(|f_n|, kSampleWeightFloor max |f|): least squares in these weights seek the
+// error relative to each sample's own magnitude. Unweighted, they would fit the large added-mass
+// values at high k and leave the small damping part at the blade frequencies (Im C_Ma near
+// k = 0.9) a few percent off, and with it the torsion damping of the rotor.
 inline constexpr double kSampleWeightFloor = 0.02;
 Eigen::VectorXd sample_weights(const Eigen::VectorXcd& f);
 

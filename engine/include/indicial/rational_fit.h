@@ -45,7 +45,7 @@ struct RationalFitOptions {
   // located by vector fitting, their number raised two at a time until max_error <=
   // damped_tolerance or max_damped_poles is reached.
   bool damped_harmonic = false;
-  double damped_tolerance = 0.02;   // target max error (relative per sample, RationalFit)
+  double damped_tolerance = 0.02;   // target max error relative to max|C|
   int max_damped_poles = 48;        // the most poles (real and complex) of such a fit
   double min_damping_ratio = 0.05;  // Re nu >= this * |nu|: every complex term decays
   int relocations = 20;             // vector-fitting pole relocations per order
@@ -56,10 +56,8 @@ struct RationalFit {
   std::vector<double> mu;   // decay rates mu_1..mu_I [U/c], ascending
   std::vector<Complex> a;   // a0, a_1..a_I, the jk term (and the (jk)^2 term for pitching), b_j
   std::vector<Complex> nu;  // complex decay rates [U/c] of the damped-harmonic terms
-  // Errors over the samples relative to max|C|; for a damped-harmonic fit relative to each
-  // sample's |C|, or to 2 % of max|C| where |C| is smaller.
-  double rms_error = 0.0;
-  double max_error = 0.0;
+  double rms_error = 0.0;   // RMS error over the samples relative to max|C|
+  double max_error = 0.0;   // max error over the samples relative to max|C|
   // 2-norm condition number of the least-squares matrix at the optimum, its columns scaled to
   // unit norm (the matrix the solver factorises; the real stacked one for real coefficients).
   double condition_number = 0.0;
