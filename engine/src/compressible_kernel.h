@@ -22,6 +22,7 @@
 
 #include <Eigen/Dense>
 #include <complex>
+#include <span>
 #include <vector>
 
 #include "cascade_kernel.h"
@@ -41,8 +42,8 @@ class CompressibleKernel {
   Complex steady_others(double x0) const;
   // The remainder of the split above at x0 != 0.
   Complex remainder(double x0) const;
-  // remainder(x_a - xi_b) for all pairs; the modes of moderate decay rate are summed as
-  // products exp(j a x_a) exp(-j a xi_b) (no exponential per pair).
+  // remainder(x_a - xi_b) for all pairs; the modes and tail nodes of moderate decay rate are
+  // summed as one matrix product of exp(j a x_a) and exp(-j a xi_b) (no exponential per pair).
   Eigen::MatrixXcd remainder_matrix(const std::vector<double>& field,
                                     const std::vector<double>& source) const;
   // The sum -(j/s) sum_r T_r(x0) over the modes and tails (tests compare it with the split).
@@ -74,7 +75,7 @@ class CompressibleKernel {
   void add_tail(double start, double direction, double k, double closest, std::vector<Node>& tail);
   // The weighted sum of the terms of `nodes` at x0; `ordered` nodes decay ever faster, so the
   // sum stops at the first negligible one.
-  Complex sum(const std::vector<Node>& nodes, double x0, bool unsteady_minus_steady,
+  Complex sum(std::span<const Node> nodes, double x0, bool unsteady_minus_steady,
               bool ordered) const;
 
   double mach_, cos_, sin_, pitch_, b_, b2_axial_;
