@@ -131,7 +131,7 @@ RationalFit fit_with_poles(CoefficientForm form, const Eigen::VectorXcd& p,
   return fit;
 }
 
-// The fit with the given real and complex decay rates (theory.md (11.12)): linear least squares
+// The fit with the given real and complex decay rates (theory.md (11.16)): linear least squares
 // for a; at real phases a conjugate pair's two coefficients c +- j d from the real unknowns
 // c, d of the columns f(nu) + f(conj nu) and j (f(nu) - f(conj nu)).
 RationalFit fit_with_decay_rates(CoefficientForm form, const Eigen::VectorXcd& p,

@@ -1,4 +1,4 @@
-// The poles of a damped-harmonic fit (theory.md (11.9)-(11.11)): vector fitting (Gustavsen and
+// The poles of a damped-harmonic fit (theory.md (11.13)-(11.15)): vector fitting (Gustavsen and
 // Semlyen 1999) of C(p) ~ sum_t c_t p^t + sum_i r_i / (p + nu_i), p = jk, with every decay rate
 // nu_i kept admissible after each relocation (decaying, damping ratio at least the floor).
 #pragma once

@@ -4,7 +4,7 @@
 //   pitching: C(k) = a0 + sum_i a_i (jk)^2/(jk + mu_i) + a_{I+1} (jk) + a_{I+2} (jk)^2
 // with real decay rates mu_i > 0 (units U/c) and complex a.
 //
-// Damped-harmonic fits (theory.md section 11.7) add lag terms with complex decay rates nu_j,
+// Damped-harmonic fits (theory.md section 11.8) add lag terms with complex decay rates nu_j,
 // Re nu_j >= zeta_min |nu_j| (each a damped oscillation exp(-nu_j s) in the time domain):
 //   bending: + sum_j b_j (jk)/(jk + nu_j),   pitching: + sum_j b_j (jk)^2/(jk + nu_j),
 // their coefficients b_j stored after the polynomial ones in a. At real phases (real a) the
