@@ -40,6 +40,14 @@ nlohmann::json fit_result_json(const RationalFit& fit) {
   return result;
 }
 
+// The requested Galerkin terms, or "auto" when the solver chooses them.
+nlohmann::json requested_terms_json(const FitRequest& request) {
+  const std::optional<int>& terms = request.settings.coefficients.terms;
+  return terms ? nlohmann::json(*terms) : nlohmann::json("auto");
+}
+
+}  // namespace
+
 RationalFit fit_from_json(const nlohmann::json& value, CoefficientForm form,
                           const std::string& pointer) {
   RationalFit fit;
@@ -64,14 +72,6 @@ RationalFit fit_from_json(const nlohmann::json& value, CoefficientForm form,
   require(fit.a.size() == expected, pointer, "names a stored fit that cannot be read");
   return fit;
 }
-
-// The requested Galerkin terms, or "auto" when the solver chooses them.
-nlohmann::json requested_terms_json(const FitRequest& request) {
-  const std::optional<int>& terms = request.settings.coefficients.terms;
-  return terms ? nlohmann::json(*terms) : nlohmann::json("auto");
-}
-
-}  // namespace
 
 nlohmann::json fit_warnings(const nlohmann::json& document) {
   nlohmann::json warnings = nlohmann::json::array();

@@ -50,6 +50,11 @@ nlohmann::json fit_warnings(const nlohmann::json& document);
 // Fits the cascade and writes the response document (without its "cache" field).
 nlohmann::json compute_fit_document(const FitRequest& request, const std::string& id);
 
+// One coefficient's fit of a stored fit document ({mu, nu, a, errors}); throws RequestError
+// (pointer `pointer`) when it cannot be read.
+RationalFit fit_from_json(const nlohmann::json& value, CoefficientForm form,
+                          const std::string& pointer);
+
 // The rotor model of a stored fit document, for a rotor of `blades` blades; throws
 // RequestError (pointer `pointer`) when the document does not describe such a rotor.
 RotorAeroModel rotor_model_from_fit_document(const nlohmann::json& document, int blades,

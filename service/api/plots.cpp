@@ -7,6 +7,8 @@
 #include <optional>
 
 #include "cascade_request.h"
+#include "fit_request.h"
+#include "indicial/acoustic_modes.h"
 #include "indicial/coefficients.h"
 #include "svg_plot.h"
 
@@ -118,20 +120,25 @@ void draw_envelope(SvgPlot& plot, const std::vector<double>& t, const BladeHisto
       .add_series("RMS " + symbol, index, rms, SeriesStyle::kLineAndMarkers, "#1f77b4");
 }
 
-// The fitted rational function (theory.md (3.1), (3.2)) at real k from a FitResult document.
-std::complex<double> fitted_value(const nlohmann::json& fit, double k) {
-  const std::complex<double> p(0.0, k);
-  const std::vector<double> mu = fit.at("mu").get<std::vector<double>>();
-  std::vector<std::complex<double>> a;
-  for (const auto& value : fit.at("a")) a.emplace_back(value.at("re"), value.at("im"));
-  const bool pitching = fit.at("form") == "pitching";
-  std::complex<double> sum = a[0];
-  for (std::size_t i = 0; i < mu.size(); ++i) {
-    sum += a[i + 1] * (pitching ? p * p : p) / (p + mu[i]);
+// The cut-on frequencies of the acoustic modes within |k| <= k_max at phase angle beta: k_r of
+// beta at k > 0, and -k_r of -beta at k < 0 (C(k, beta) = conj C(-k, -beta)); none at mach 0.
+std::vector<double> cut_on_frequencies(const Cascade& cascade, double beta, double k_max) {
+  std::vector<double> frequencies;
+  if (cascade.mach == 0.0) return frequencies;
+  for (double sign : {1.0, -1.0}) {
+    // k_r grows with |r| on either side of r = 0.
+    const auto add = [&](int order) {
+      const double k = cut_on_frequency(cascade, sign * beta, order);
+      if (k > 0.0 && k <= k_max) frequencies.push_back(sign * k);
+      return k <= k_max;
+    };
+    add(0);
+    for (int step : {1, -1}) {
+      int order = step;
+      while (add(order)) order += step;
+    }
   }
-  sum += a[mu.size() + 1] * p;
-  if (pitching) sum += a[mu.size() + 2] * p * p;
-  return sum;
+  return frequencies;
 }
 
 std::complex<double> coefficient(const UnsteadyCoefficients& v, int c) {
@@ -236,7 +243,8 @@ std::string fit_plot_svg(const nlohmann::json& document) {
   const nlohmann::json& cascade_doc = document.at("cascade");
   const Cascade cascade{radians(cascade_doc.at("stagger_deg").get<double>()),
                         cascade_doc.at("pitch_chord_ratio").get<double>(),
-                        cascade_doc.at("elastic_axis").get<double>()};
+                        cascade_doc.at("elastic_axis").get<double>(),
+                        cascade_doc.value("mach", 0.0)};
   const nlohmann::json& settings = document.at("fit");
   const double k_max = settings.at("k_max").get<double>();
   const int samples = settings.at("samples").get<int>();
@@ -250,7 +258,9 @@ std::string fit_plot_svg(const nlohmann::json& document) {
   std::vector<std::string> words = {
       cascade_words(cascade_doc), "x_ea/c " + number(cascade_doc.at("elastic_axis").get<double>())};
   if (const auto blades = number_at(document, "/blades")) words.push_back("B = " + number(*blades));
-  if (settings.contains("poles")) {
+  if (settings.value("damped_harmonic", false)) {
+    words.push_back("M " + number(cascade.mach) + ", damped-harmonic terms");
+  } else if (settings.contains("poles")) {
     const nlohmann::json& poles = settings["poles"];
     words.push_back((poles.is_number() ? number(poles.get<double>()) : poles.get<std::string>()) +
                     " poles");
@@ -258,7 +268,9 @@ std::string fit_plot_svg(const nlohmann::json& document) {
   SvgPlot plot("Rational fits: " + joined(words), 1200, 260, 2);
 
   // The fit error of every coefficient at every IBPA, against the tolerance.
-  const std::optional<double> tolerance = number_at(document, "/fit/tolerance");
+  const std::optional<double> tolerance = settings.value("damped_harmonic", false)
+                                              ? number_at(document, "/fit/damped_tolerance")
+                                              : number_at(document, "/fit/tolerance");
   std::vector<double> ibpa_deg;
   for (const auto& row : ibpas) ibpa_deg.push_back(row.at("ibpa_deg").get<double>());
   for (const char* error : {"max_error", "rms_error"}) {
@@ -287,8 +299,11 @@ std::string fit_plot_svg(const nlohmann::json& document) {
     const double beta_deg = row.at("ibpa_deg").get<double>();
     const auto table =
         coefficient_table(cascade, {radians(beta_deg)}, k_samples, {.terms = terms}).rows;
+    const std::vector<double> cut_on = cut_on_frequencies(cascade, radians(beta_deg), k_max);
     for (int c = 0; c < 4; ++c) {
-      const nlohmann::json& fit = row.at(kCoefficientNames[c]);
+      const RationalFit fit = fit_from_json(
+          row.at(kCoefficientNames[c]),
+          c % 2 == 0 ? CoefficientForm::bending : CoefficientForm::pitching, "/ibpas");
       std::vector<double> re, im, fit_re, fit_im, residual;
       double largest = 0.0;
       for (const auto& sample : table)
@@ -297,11 +312,11 @@ std::string fit_plot_svg(const nlohmann::json& document) {
         const std::complex<double> value = coefficient(table[i].coefficients, c);
         re.push_back(value.real());
         im.push_back(value.imag());
-        const double difference = std::abs(fitted_value(fit, k_samples[i]) - value);
+        const double difference = std::abs(fit(k_samples[i]) - value);
         residual.push_back(largest > 0.0 ? difference / largest : difference);
       }
       for (double k : k_curve) {
-        const std::complex<double> value = fitted_value(fit, k);
+        const std::complex<double> value = fit(k);
         fit_re.push_back(value.real());
         fit_im.push_back(value.imag());
       }
@@ -317,6 +332,9 @@ std::string fit_plot_svg(const nlohmann::json& document) {
           .add_series("Im (cascade)", k_samples, im, SeriesStyle::kMarkers, "#d62728")
           .add_series("Re (fit)", k_curve, fit_re, SeriesStyle::kLine, "#1f77b4")
           .add_series("Im (fit)", k_curve, fit_im, SeriesStyle::kLine, "#d62728");
+      for (double k : cut_on) {
+        panel.add_guide({PlotGuide::Axis::kX, k, "cut-on", "#2ca02c"});
+      }
       values.push_back(std::move(panel));
     }
   }
@@ -327,7 +345,9 @@ std::string fit_plot_svg(const nlohmann::json& document) {
     panel.series = std::move(residuals[c].series);
   }
   for (PlotPanel& panel : values) {
-    plot.add_panel(panel.title, panel.x_axis, panel.y_axis).series = std::move(panel.series);
+    PlotPanel& drawn_panel = plot.add_panel(panel.title, panel.x_axis, panel.y_axis);
+    drawn_panel.series = std::move(panel.series);
+    drawn_panel.guides = std::move(panel.guides);
   }
   return plot.render();
 }

@@ -10,6 +10,7 @@
 #include "indicial/acoustic_modes.h"
 #include "indicial/coefficients.h"
 #include "indicial/input_error.h"
+#include "reference_cascade.h"
 #include "theodorsen.h"
 
 using indicial::Cascade;
@@ -18,19 +19,11 @@ using indicial::CompressibleSolver;
 using indicial::InputError;
 using indicial::kPi;
 using indicial::UnsteadyCoefficients;
+using indicial::testing::reference_cascade;
 using indicial::testing::relative_difference;
 using Complex = std::complex<double>;
 
 namespace {
-
-Cascade reference_cascade(double mach) {
-  Cascade cascade;
-  cascade.stagger = 30.0 * kPi / 180.0;
-  cascade.pitch_chord_ratio = 1.0;
-  cascade.elastic_axis = 0.0;
-  cascade.mach = mach;
-  return cascade;
-}
 
 UnsteadyCoefficients compressible(const Cascade& cascade, double ibpa, double k, int terms = 24) {
   return CompressibleSolver(cascade, ibpa, terms).at(k);

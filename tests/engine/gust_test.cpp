@@ -10,6 +10,7 @@
 #include "indicial/acoustic_modes.h"
 #include "indicial/coefficients.h"
 #include "radiated_modes.h"
+#include "reference_cascade.h"
 #include "steady_cascade.h"
 #include "theodorsen.h"
 
@@ -18,20 +19,12 @@ using indicial::CompressibleSolver;
 using indicial::GustCoefficients;
 using indicial::kPi;
 using indicial::RadiatedMode;
+using indicial::testing::reference_cascade;
 using Complex = std::complex<double>;
 
 namespace {
 
 const Complex kJ(0.0, 1.0);
-
-Cascade reference_cascade(double mach) {
-  Cascade cascade;
-  cascade.stagger = 30.0 * kPi / 180.0;
-  cascade.pitch_chord_ratio = 1.0;
-  cascade.elastic_axis = 0.0;
-  cascade.mach = mach;
-  return cascade;
-}
 
 indicial::CoefficientRow gust_row(const Cascade& cascade, double ibpa, double k) {
   return indicial::coefficient_table(cascade, {ibpa}, {k}, {.terms = {}, .gust = true})

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "indicial/coefficients.h"
+#include "quadrature.h"
 
 namespace indicial::testing {
 
@@ -62,34 +63,8 @@ class PossioAerofoil {
   static constexpr double kPi = 3.14159265358979323846;
   static constexpr Complex kJ{0.0, 1.0};
 
-  struct Rule {
-    std::vector<double> nodes, weights;  // on [0, 1]
-  };
-
-  // Gauss-Legendre nodes on [0, 1] by Newton's method on P_n.
-  static Rule gauss_legendre(int n) {
-    Rule rule;
-    for (int i = 0; i < n; ++i) {
-      double x = std::cos(kPi * (i + 0.75) / (n + 0.5));
-      double derivative = 1.0;
-      for (int iteration = 0; iteration < 100; ++iteration) {
-        double p0 = 1.0;
-        double p1 = x;
-        for (int m = 2; m <= n; ++m) {
-          const double p2 = ((2.0 * m - 1.0) * x * p1 - (m - 1.0) * p0) / m;
-          p0 = p1;
-          p1 = p2;
-        }
-        derivative = n * (x * p1 - p0) / (x * x - 1.0);
-        const double step = p1 / derivative;
-        x -= step;
-        if (std::abs(step) < 1e-15) break;
-      }
-      rule.nodes.push_back(0.5 * (1.0 - x));
-      rule.weights.push_back(1.0 / ((1.0 - x * x) * derivative * derivative));
-    }
-    return rule;
-  }
+  // The n-point Gauss-Legendre rule on [0, 1] (a generic rule, tested on its own).
+  static QuadratureRule unit_rule(int n) { return gauss_legendre(n, 0.0, 1.0); }
 
   // H1(z) - 2j/(pi z), z > 0 (the series of Y1 for small z avoids the cancellation).
   static Complex hankel_regular(double z) {
@@ -143,7 +118,7 @@ class PossioAerofoil {
 
   // int_0^x of the regular integrand (u = x t^2 clusters the nodes at the logarithm).
   Complex integral_of_regular(double x) const {
-    static const Rule rule = gauss_legendre(32);
+    static const QuadratureRule rule = unit_rule(32);
     Complex sum = 0.0;
     for (std::size_t i = 0; i < rule.nodes.size(); ++i) {
       const double t = rule.nodes[i];
@@ -155,7 +130,7 @@ class PossioAerofoil {
   // int_{-inf}^{-1} of the integrand, i.e. int_1^inf exp(-j a v) H1(c v)/v dv: Gauss panels to
   // c v = 40, beyond by Hankel's expansion, each term integrated on the ray v = V - j t.
   Complex far_upstream() const {
-    static const Rule rule = gauss_legendre(16);
+    static const QuadratureRule rule = unit_rule(16);
     const double omega = a_ + c_;
     const double end = std::max(1.0, 40.0 / c_);
     Complex sum = 0.0;
@@ -211,7 +186,7 @@ class PossioAerofoil {
   // The collocation matrix and the pressure series of bending (v = 1) and of pitch about the
   // leading edge's j k x part (v = x).
   void solve() {
-    static const Rule rule = gauss_legendre(40);
+    static const QuadratureRule rule = unit_rule(40);
     const int n = terms_;
     Eigen::MatrixXcd system(n, n);
     Eigen::MatrixXcd upwash(n, 2);
