@@ -102,6 +102,9 @@ struct SingleDofEquation {
 };
 
 constexpr int kMaxIterations = 100;
+// The continued root settles to the round-off of the second differences (about 1e-14 / step^2
+// of C, times g^2), not to 1e-12: p is taken when it changes by at most this, relatively.
+constexpr double kContinuedSettling = 1e-9;
 
 }  // namespace
 
@@ -157,7 +160,7 @@ InAirDecay complex_frequency_decay_time(SingleDof dof,
     const Complex continued = centre + delta * slope + 0.5 * delta * delta * curvature;
     const Complex next = equation.root(continued);
     if (!(next.imag() > 0.0) || !std::isfinite(std::abs(next))) return result;
-    const bool settled = std::abs(next - p) <= 1e-12 * std::abs(next);
+    const bool settled = std::abs(next - p) <= kContinuedSettling * std::abs(next);
     p = next;
     if (settled) {
       result.converged = true;

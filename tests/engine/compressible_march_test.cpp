@@ -1,7 +1,7 @@
 // The reference rotor at M = 0.3, 0.5 and 0.7 in the time domain: damped-harmonic fits of the
 // compressible coefficients (computed here by the compressible solver) meet 2 %, and the marched
 // decay times agree with the eigenvalues and with the flutter equation solved at complex
-// frequency from the solver's coefficients (theory.md (9.7)), in phase and in antiphase.
+// frequency from the solver's coefficients (theory.md (9.4a)), in phase and in antiphase.
 // Cost: about 1.5 s of CPU per Mach number, nearly all of it the coefficients (two phase angles x
 // 21 frequencies for the fit, the band |k| <= 10 sampled every 0.5: a coarse band, chosen so that
 // the test stays cheap; docs/validation.md gives the 101-sample figures).

@@ -49,11 +49,11 @@ InAirDecay in_air_decay_time(SingleDof dof, const std::function<Complex(double k
 // at which the coefficient is continued by its Taylor series about the real k,
 //   C(k + j g) = C(k) + j g C'(k) - g^2 C''(k) / 2,
 // the derivatives by central differences of `coefficient` with the given step in k (about
-// max(k, step), so that no coefficient is read below k = 0). p is iterated until it no longer
-// changes (relative 1e-12); the decay time is -1 / Re p, the frequency Im p. Where the first-order
-// estimate reads the coefficient at a real frequency and so errs by some percent for strongly
-// damped modes, this agrees with the eigenvalues to the continuation's third-order error. Throws
-// std::invalid_argument for a step
+// max(k, step), so that no coefficient is read below k = 0). p is iterated until it changes by
+// at most 1e-9 relatively (the round-off of the differences); the decay time is -1 / Re p, the
+// frequency Im p. Where the first-order estimate reads the coefficient at a real frequency and so
+// errs by some percent for strongly damped modes, this agrees with the eigenvalues to the
+// continuation's third-order error. Throws std::invalid_argument for a step
 // <= 0; `iterations` counts coefficient evaluations.
 InAirDecay complex_frequency_decay_time(SingleDof dof,
                                         const std::function<Complex(double k)>& coefficient,
