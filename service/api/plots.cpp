@@ -120,22 +120,15 @@ void draw_envelope(SvgPlot& plot, const std::vector<double>& t, const BladeHisto
       .add_series("RMS " + symbol, index, rms, SeriesStyle::kLineAndMarkers, "#1f77b4");
 }
 
-// The cut-on frequencies of the acoustic modes within |k| <= k_max at phase angle beta: k_r of
-// beta at k > 0, and -k_r of -beta at k < 0 (C(k, beta) = conj C(-k, -beta)); none at mach 0.
+// The cut-on frequencies of the acoustic modes within |k| <= k_max at phase angle beta: those of
+// the modes propagating at k_max, of beta at k > 0 and of -beta at k < 0 (C(k, beta) =
+// conj C(-k, -beta)); none at mach 0. The plane wave of beta = 0, cut on from k = 0, is not marked.
 std::vector<double> cut_on_frequencies(const Cascade& cascade, double beta, double k_max) {
   std::vector<double> frequencies;
-  if (cascade.mach == 0.0) return frequencies;
   for (double sign : {1.0, -1.0}) {
-    // k_r grows with |r| on either side of r = 0.
-    const auto add = [&](int order) {
-      const double k = cut_on_frequency(cascade, sign * beta, order);
-      if (k > 0.0 && k <= k_max) frequencies.push_back(sign * k);
-      return k <= k_max;
-    };
-    add(0);
-    for (int step : {1, -1}) {
-      int order = step;
-      while (add(order)) order += step;
+    for (const AcousticMode& mode : cut_on_modes(cascade, sign * beta, k_max)) {
+      const double k = cut_on_frequency(cascade, sign * beta, mode.order);
+      if (k > 0.0) frequencies.push_back(sign * k);
     }
   }
   return frequencies;
